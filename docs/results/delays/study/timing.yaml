@@ -1,5 +1,5 @@
-wall_seconds: 19916.158702672001
-evaluations: 377400
+wall_seconds: 23233.505854194002
+evaluations: 386500
 workers: 2
 parallel_runs: 2
 cores: 2

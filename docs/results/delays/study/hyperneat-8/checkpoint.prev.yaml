@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 94
+generation: 99
 inputs: 5
 outputs: 2
 config: |
@@ -48,8 +48,8 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 17734093040177820899 5387107302638870084 18116685783756368255 15370689919920321100 8809710515245664753 6292888261065638973 8528014809788293533 7960610008893179491 5645715958032815074 1199554354242354415 9419736739922883927 14696793061559836767 15348128625619924600 1576949468232812320 777474132371687335 1797206736280944809 2322185746414946391 17248505494016985880 9341060516807456528 9155704661762179031 2364047260745026275 12404523286257673242 2619399703497166939 12529580127629870014 8281276956833313829 2423957571375297608 3115417778695560000 10887786015690646376 15040070618253486782 13155712268619678524 15701720807683791101 15452242966731324320 12215183873412180148 9294916321455069061 3274177819968201984 11500467538927976858 2254951556091978542 2894270828253508272 1501259972225181236 2363724985058641460 13220366771841498668 6274825384237688382 13877176286862499869 7238339024012541071 10550247299707141856 13922257855577437813 6132044635156727807 14894566269533360449 7231118357366668722 4295400828873798053 4185224792443697595 2233737329799516224 4947961746030634931 10810337380082439067 14850591509459656919 9321267065093763409 15295365857709106104 4496355631619892403 6772850023773473000 18049293075207805065 5223753913923555997 13900692462431926336 17348789296307785860 3642660939860854787 16026581267099075912 5324252991812789078 1681828329070939833 17228764169193549689 18253756478582075335 13318598131076596718 5788572307372825931 13437205734049633552 15775112801122444779 1225134378897869438 10231280456538796832 1617339399492184191 16429585414496679563 10790949882415665639 15549550019354390667 9675561972297816270 14117727697847890543 2638462523603750073 15104963146856756401 7359038050846868009 7924360979893590069 12868059465753884352 2852660970959854139 6693232879327263765 12921587130437101954 14179202672118630576 5845309557493412165 12816903311003446368 9246465928674967963 14196653820250515337 12328823929053789741 4351242663453151186 5001418847883990638 10220677899803686884 2688811877718458408 9282424272704041849 15749066634194210148 8315249092225222157 3464823623493696345 7860664647033271998 15736817070900277588 5851770467899335299 18428564598856684416 649621085105089050 14399922501340172550 7757278853795511005 17536626998830215960 17109312163227739814 1795919821445825106 11352326441732616770 12405310574838384536 13471492253979735713 13616395678727431308 17145247016637863937 13676093891669471663 7668504037805221090 12992099705172375822 13195768391197379470 12531055156356299126 14553476793053394404 7723388478883616392 2455693704097824284 17200267574057604483 5209960690206286475 17691036234549845124 4826226768848497449 16801900116749000333 14006248751983178550 13963902513468984270 10380446766830372582 11800865136396991064 723229340697370773 11680337157125982074 14444530312460898234 9480350104515257407 10496484508274326380 3922166633209810595 4177421104183306478 4682127153971239452 5123181843405504958 16736777164023049606 15307323375643972620 15995913923776762476 204494339282230164 102432608927972744 15665637847419909536 15004688719339993867 9191293525247601294 18060425622446538392 1547413176003742497 17493071604589971346 12674085430749428534 6195179847277099169 5654298156061783123 556251136499951403 1936835731218644159 1900088687935995046 12224075558541922503 15722584506784196662 12924120695261869758 3647059868762813333 16421133562761240654 5630533596409794784 7723296102545421018 17867285495333447307 4568164605155942764 591297418660255758 15591717104965538705 13306645305056202260 17975644547880556667 10808439996849047109 15163676816630611569 2691576386208371786 870787008692483453 16564941788037683245 15508888066343889552 17603642143503615132 4173305360298658500 15789247847324589973 5511309736371419779 6879193940696574928 2555488760606138466 2295762342759432766 10210120205901077105 11084051060847188905 13320714128711592538 15487571115995888704 7354350397544926376 14284427516423924263 16192176146516654482 12456926409540241487 2724918708837139401 18139696617005125108 11383193371702625511 9317363639718571450 6132335796742283996 6729876988111930772 9986469014549027787 2701444240405831535 14301435226720543798 1496930443059279478 2652371564516019186 14520376135386250979 6183542384235960564 10670905668126480016 8002076120572091242 4365344014727230227 4388818361525388554 12114637656902641924 8585169017872487997 11246248385261663469 11369291715548327587 13323001786980520189 6384182586208750617 8875622322037284867 15602069956508324879 13676649911670345183 1254192018939435259 10503679021826931093 15047183655784392018 5819113748291223402 3619896498203656510 1099581438070900992 17272819083879947610 15767969610823369116 9145375143564874573 50453301100238481 11693302420943880747 9032752109642026706 15753873235908536089 14925958638653894323 15748985791849571773 13546036882587345567 10729318159950484987 2613540783695736605 180709054948216080 104310211539152532 16167706949714278127 16921105589190919501 9653056472679542872 18183175180067826608 13977579489868981123 22075500485511391 17769823046359924644 4573145180472011671 6977355411975073330 11490121739985659546 14808858800611334763 9388975904558736233 8476015554284371262 3919869550303214814 5064292811536819370 15652724867002105850 7097275380110585832 35420581597928616 17576739322923070616 15265540467998218015 3575796894670093487 423121066933650795 12542217740051127220 7159694001079573047 4081470821362661554 17106673257855448962 8346131306918210275 17537456929477260680 11073950298060447905 4692219200213135071 10658679606002603963 10159433997206116993 12196031839228062832 18188141305959681531 11056204153254613420 14114726088582717631 17689126547078671438 12246836887509209192 11095430438476857304 2715637062789160009 10838729708649385351 2547005094772209640 13647967471968694781 17081374117421124575 15006100060320380050 5686855358064839763 13873302813467907972 12620346191684516926 15244651008331474901 9166595077305368585 1446252104124528927 10015682770964246453 100608925425426369 195885685509738902 18178656907197671568 10279099277450694153 15646279391493385546 9851974205757927628 17622740129603211156 11788934461658575788 164159725811669472 10698261034212003071 6214403024324507179 204628871934889778 5111485036550267068 10698389838622253666 1670995291593071813 4385208753671691062 15607990940408885331 1450411222092653552 7428535732171487406 50
-next_genome_id: 9500
+rng: 9411467599339964679 499464286608758188 13897445509249066750 275976712166385827 15659811963033553134 2502924637055444639 13884122836409621795 14779223897242112732 5347552710628952993 6729392684902274934 12959603256112563573 447563419224619835 16215466003696787555 4768437790362016721 10753412206771789987 13375869077011934542 2982989178161009955 15955831012339863045 6430047368164628828 3093687946029099876 14265362923342489070 4859575245742280337 7172435919085215797 1858607116952341026 6296589146083330308 16577034042364514276 4289595040435271598 1749616895954370277 3333783507685655202 17246559193506056512 2143148094741611400 4090521049435579761 6815937795122574142 7601660655224760969 6903491644205633790 17546006739136404195 10302530859509299580 14271161576665278948 15409109049220865535 4753873983243312585 8139501125405103722 5938102206957645753 2897982330635352737 7273541998094734782 6645438536381043290 7163058882047798931 15807834989481223503 7394617918349647178 13123440190418469043 13106419335952525502 9506840497749578717 9145460847488939271 5369350192508372732 11941058032282141729 13453782036709204542 7220172131897439046 13880001443318003951 1133024055779044152 11042489824590250991 10974283140856641277 11132576697516210765 688698226035009847 9595703096429720613 6789629055722655271 15086771423952872380 9363890010644962920 3591062377207670884 7277729131948462324 8785181243244528742 10146731571948241174 17315740910115365637 564479808861689848 7540897614335258001 3071623777789769244 3087993552855164072 10049268630166218273 16437112542421425410 16620263799957285803 11982799681387590970 2473054700775607128 6887083570346034187 11193552882479727008 543666462931828114 5919012472263492333 3035961911712244109 9009367107914623566 12502660569429335069 15627154978350735028 5572871511375159042 2661180526994794134 5879305541327746802 2297966717711342950 11276078094156653158 6284527872296090465 1474032797063231091 15322319881971920961 18047403394020729711 9323660512571677002 527956602665491606 1885187947780292156 9304539224244642852 6893993509336130643 10388989542116734890 18283468312715565657 2579411387588797930 16897740374006858206 11849938830620058496 8637069004102352307 1154106882818735420 8576540331479588621 4328345307814134860 13562625932485152981 2412901508192024646 4004199255557915573 13694893892178354550 9744089803024382730 15147689370969657846 1241391706074087917 16909938813313414171 4734487875548634811 6806624347544492302 8760928469147933926 12630257314990659183 12298915638386275875 970974566941034931 4162847717716820161 12133785293820628847 5837996725476439972 12485759885819702189 7895326564884005403 18255670650362539784 9515372648484143036 5302872439964865222 17913714660773892052 11763361878183779557 17923678605029581110 16309523245245267182 15596125849859650078 12819545712125807716 10939764831059149028 5185513890602216057 15463607711326207660 709613225530494366 17582863950221029297 3415973691311280268 10862875871751874088 16995914294814450794 14576558781429432982 17886615381493522946 12862580342771681030 7954211329633253577 5917670920034423117 13809303768668150345 10069832770988056184 7306957801955397230 11185510314277029891 14279627003743084769 3104911128363483424 13029150542459402887 15094748496245610606 11524907263817062023 5648475493889317554 7920434679576246066 18104354050431764231 5381067779541152968 12988585142019390683 14576887341015682591 7324110740165503696 1784427480057399924 12552061518808763142 11176488407298009910 6207231811162178430 17419502844063945799 4419227473339705254 159922261938602532 13267089001744064357 9045430098690530456 16197601026800565543 9166028276710584201 10739669285863885379 13124994181231318555 15314819832197236826 1133161606409259071 6306199962936954657 12544298369871166577 9701880342800313689 11673002307608977016 7091751390854745818 10063200128364747033 3853450783187598815 18044284785239417829 17828191285813422109 8151599095666060963 1002487037776032703 18170394528413563568 12818498568124346002 1354214048384295150 8966354350209458439 11498991298899025410 8596503255432830035 1692211601446987042 7021654075482892137 17400560787036927897 9447515379729036214 3813821363066298500 12379484333951637810 4263152862273930040 4624405467425498774 6968210333569523361 736886286254451908 12323897913627482761 11430829737737455482 13649154092185930494 2060744743481426736 8065716801078677635 4470660260502529201 3709170685853163326 16057457893528505665 6169491954336736855 17566733698210840362 9045367693591104351 2091176015445186142 14750699657931762325 16498816209293411711 455600494087335544 10810985592520203348 12434031099950502960 12493124289552796908 17552427933318400438 4307126380023842185 6759260184334799497 14907856463443379384 15130454895216561389 4854549206875287287 8017865729115507981 6335312037528304181 5924433562412046038 321582927881292762 14756520008253329043 2916453467733530834 13310962465873616376 14630561332016243480 9013400377695528829 11960402663974387360 2882906131925487284 1397929207563806327 16840234660374065195 5993986528829693027 4096495722730062971 2683104969348491787 2386975586485787527 5994243658664028856 8531241962490820955 3343920689627001115 390761325616590277 2069860741003460493 14242685025442051210 8951350483647365309 1019600755034480329 377955535267664154 17115128841610220671 8449618916264254480 18275266624265576003 7594917580399106408 1383246030252984637 9780991321207800165 11837703246868196270 3424541656786022978 16348661525304905066 6674237133209542820 9845363674156118032 852367539878121157 667846738773143401 13069365762727620482 7286797864896099796 10933396122839775523 10817699218873087768 14932585558396662742 4383452945237109009 11406953207143330655 14143428819647515617 16294919374027086541 8104346660411672052 7104980831163142506 4322020782053220273 1067542658592354026 455250287253269732 17471738340441805859 9339362618387628283 7772195125601362135 16352052719249918453 7490451233239368180 11448784914196754975 14650646463929025264 8869389435894713459 529258570993679344 1510557063021849651 17784319741995809766 6965917036817877221 1368816249300838462 15132526398542481892 15882553807188571765 2382360525147431035 12205636639263419829 10400074455811101843 13069556065782753848 17149445661440948052 2540936880604519210 13673137711395175064 8462248526498106875 14840579016216610669 6519967052918535529 280
+next_genome_id: 10000
 next_species_id: 16
 threshold: 6
 innovations:
@@ -58,7 +58,7 @@ innovations:
   connections: [[0, 5, 0], [0, 6, 5], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 7, 10], [1, 8, 12], [2, 5, 2], [2, 6, 7], [2, 10, 16], [3, 5, 3], [3, 6, 8], [3, 11, 18], [3, 13, 22], [4, 5, 4], [4, 6, 9], [4, 12, 20], [4, 14, 24], [7, 6, 11], [8, 5, 13], [9, 5, 15], [10, 6, 17], [11, 6, 19], [12, 5, 21], [13, 5, 23], [14, 6, 25]]
   splits: [[0, 5, 9], [1, 5, 8], [1, 6, 7], [2, 6, 10], [3, 5, 13], [3, 6, 11], [4, 5, 12], [4, 6, 14]]
 genomes:
-  - id: 9400
+  - id: 9900
     inputs: 5
     outputs: 2
     nodes:
@@ -80,7 +80,271 @@ genomes:
       - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9401
+  - id: 9901
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4653497785028504, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8654531811031876, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: -0.005589106072657918, enabled: true}
+  - id: 9902
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6195738511483706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.583644098496332, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2952958310455416, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7955919198775745, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9903
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.17131104753627613, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3873783216698758, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3310188787058077, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.0610651787056606, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.37287114522291026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8155441623325426, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9429659311187732, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9904
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.862131103329841, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3371467109332031, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7864050121894235, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3548309114869101, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.429490921195299, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 9905
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5627797446878215, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3653643668866623, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.21526070668698283, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.132918224027101, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2482682301326373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9906
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6829480241315216, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6749008592362133, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.012523070199552, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7708626573190802, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11076614332141937, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1793316305984543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.05929972406689554, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.895927573101862, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6212525311031124, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.579116557182531, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7708626573190802, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8731887382002568, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0306360240641217, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.060206382124023, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6934201186794242, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0899006897573758, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4671661437013133, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3947929990160444, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2682325508807244, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.25316049915803807, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9910
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.039535468986909156, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9650073352721895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7597996377763623, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5814910084189182, enabled: true}
+  - id: 9911
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.23637466003306584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1033331958412178, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9912
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.562349918321841, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7227120703795791, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1850300106267633, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4647079045485278, enabled: true}
+  - id: 9913
     inputs: 5
     outputs: 2
     nodes:
@@ -90,19 +354,19 @@ genomes:
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4021893461155743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0473737013072422, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8531251339566046, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9402
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2462865584539022, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.583644098496332, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9895913998929973, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2461290102037127, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4647079045485278, enabled: true}
+  - id: 9914
     inputs: 5
     outputs: 2
     nodes:
@@ -114,1054 +378,1139 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.07490128857256, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.18950933280562554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9403
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.06553046911329005, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1071711106172906, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7276387673185006, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5713849860481475, enabled: true}
+  - id: 9915
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9601441585336328, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.785387814767151, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2595219722797315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9305024066546503, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3255876342585629, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9404
+      - {innovation: 0, source: 0, target: 5, weight: 0.676195356699957, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7095837855091546, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.390407823261678, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.19784352200567112, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.5589075136432244, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9429659311187732, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8545509796101243, enabled: true}
+  - id: 9916
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12662489537556487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.393455643942632, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.0975126382513507, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.23105224006373515, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8120055512420414, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3611481564731513, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9405
+      - {innovation: 0, source: 0, target: 5, weight: 0.525238326078187, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3190881717957083, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.23637466003306584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1033331958412178, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12531548173746598, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8287878336136771, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.042192206093431, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.008291152094669574, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.03779075476307958, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6469971293586986, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.33296608931085, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9216453684303543, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1782980803318273, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 9921
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.19638496141914083, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0062552402580214, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8745029176889161, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.566755904647266, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.30284737749091645, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.047514700951262, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.04421694461890402, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08168025037324211, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6809713963590317, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.20636515337518924, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.004051963731652786, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1384975498666219, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.4034691266867116, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.566755904647266, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2571369535719719, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0885962969912097, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0534614659777892, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.952596795680094, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1686643106870086, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.12546120605112776, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.41328979253158893, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6810410273333685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7589651778907933, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11830783238630715, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8776455563376233, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.380985701116456, enabled: true}
+  - id: 9928
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.676195356699957, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241386200575639, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9529291391299415, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.472126629878285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6828894334526396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3195618926653996, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.65136105142457, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1244457179910143, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5931258089573221, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sine}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.11517644950376052, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.703783185609529, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9406
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.240364213399583, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2233193420561241, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.145279421723231, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9407
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7086028615659061, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3368235559888184, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.483952847753082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8258337070450625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3869810612691269, enabled: true}
-  - id: 9408
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.40629623679552623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4973500989914281, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.10292691397074168, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.02696413079739418, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4712108412968142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9409
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1220992395997789, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6892961736852172, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8983045520789994, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.8180902195360202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3373128740922278, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4734974203886838, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9410
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.40629623679552623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.22498904572222722, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7400672079660392, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.5710955976849688, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.261490539994136, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6913482929577293, enabled: true}
-  - id: 9411
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6219939383572877, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5075843277656067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.11305177381535941, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.883301272288302, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9412
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4777086217182074, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14182965071727544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9635806487208574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.24448662989150183, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9413
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3476834738912125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1504549453246578, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6398653155097778, enabled: true}
-  - id: 9414
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6980082785458119, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2615689410233668, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.706232904911721, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9415
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.40629623679552623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.19557860850693332, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3514557319559353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.10237453208751252, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4092449063069044, enabled: true}
-  - id: 9416
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0900837016241396, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4564086603957682, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2956063741557775, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9822774750972507, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07782280372475303, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.538917522071159, enabled: true}
-  - id: 9417
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0610353418597198, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.08924044135577269, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.998235520888884, enabled: true}
-  - id: 9418
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3650231911876548, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.680743598498226, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.12912430639731, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.27708326096316094, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9419
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5453336707146352, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2618886231005328, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9109907389076094, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8951848385125829, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9420
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.44522880784276136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48791365870826064, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.579084419761144, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.200333818715345, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4569608193533204, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9421
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.251773263631537, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2924447688922225, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9851580474297148, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.340085671688919, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.21043677757471435, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9422
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9601441585336328, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.847064100034627, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3507417329778961, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.785387814767151, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2595219722797315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9423
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.013045421235601, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.695075331987847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.305596247913674, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6617734921789464, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.222017123323552, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35416979466998477, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9424
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.344803117109843, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.8180902195360202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.513894702715102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3373128740922278, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9425
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9598036294224899, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9851580474297148, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9426
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.40629623679552623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.44473157687962384, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6996950769378611, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.0896068630429627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2011824517554683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3203992510506568, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0852908685676546, enabled: true}
-  - id: 9427
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9035674096841673, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9239395360992826, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.16500974060442852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9636473412732832, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.28708177431457926, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8294950352538855, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
-  - id: 9428
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.017231267217818, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4564086603957682, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6029991882071875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0061874069377421, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941888491020336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8254429565126471, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.538917522071159, enabled: true}
-  - id: 9429
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3650231911876548, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.6742243254778314, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3514557319559353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.28471843712700895, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1001815640368204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9430
+      - {innovation: 2, source: 2, target: 5, weight: 0.17467513288275763, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.004051963731652786, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0353019381307327, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.566755904647266, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2571369535719719, enabled: true}
+  - id: 9931
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3367808857539347, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7438294328623654, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6674323533613757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6515525000007918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9207695164905643, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.517989658246259, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16741342688660985, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5323386237928346, enabled: true}
-  - id: 9431
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9116825170692497, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0387996361931604, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3000526580875873, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3993978720340271, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7553034607825103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8358272558479403, enabled: true}
+  - id: 9932
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5427641560634173, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5107290064884402, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.563986463193438, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9533253465688345, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.48164739492161224, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0523767968257154, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.06887099209848958, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.7937545264059906, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9432
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0900837016241396, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4564086603957682, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3616828742879664, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9707445556877314, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941888491020336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9433
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0432371362946045, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 9933
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7514603699760034, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.30122802498572, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.563986463193438, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.06887099209848958, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7309156489009008, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9434
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9934
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.06064396035320441, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8459186206281857, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.28668723624685954, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.4511632226471813, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2761012064524697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7514603699760034, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.769387468426165, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.563986463193438, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1752251999241063, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.6057245354421041, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3373128740922278, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9435
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.6926243189190795, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.767876201278961, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.04036276618930287, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6442579078002513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4766161583852115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.22606095601014276, enabled: true}
+  - id: 9937
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.003471523912565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.695075331987847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3930625005898163, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6519937040701012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5184433507179635, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9436
+      - {innovation: 0, source: 0, target: 5, weight: -0.1380010922906857, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2160718606166303, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.33772731255526817, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9429659311187732, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9938
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.6192814066853913, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5931389644355187, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2318750257594933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.45020909463339664, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9437
+      - {innovation: 2, source: 2, target: 5, weight: -0.7589651778907933, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.4289180160081405, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7689969489212365, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 9939
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5397655919339175, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.12175683614026947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.590598353745998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0353019381307327, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.346486615489602, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8073826661244502, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2572009811272935, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.577791558811447, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.19638496141914083, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2723385629807569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6462625505829102, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4162705137222096, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6878356779414667, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.1720074307346502, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1909323591962893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1686643106870086, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6442579078002513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.18981333963435632, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.26753116686867395, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7160650702090616, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.534633307762984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5204937806611616, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6588042723437448, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.583644098496332, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.060206382124023, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7130907189718458, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.940547956565828, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9205180166789779, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.060206382124023, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9946
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0894538235146185, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5111837234884125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9829263718146164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45231180213785405, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4820807706154187, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.240197495970019, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.022767671025092084, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.055835353857365655, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12531548173746598, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.29005372781464966, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7814635845589452, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.40132551013649875, enabled: false}
-      - {innovation: 4, source: 4, target: 5, weight: -0.33673863601812193, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0585048872996525, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9438
+      - {innovation: 0, source: 0, target: 5, weight: -0.3792179183858774, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.039535468986909156, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9407181669626818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3710205863882585, enabled: true}
+  - id: 9949
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8662448003329166, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5779094421399853, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.785387814767151, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.19693007613709168, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9439
+      - {innovation: 0, source: 0, target: 5, weight: 0.4258289885472156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3434961567708347, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9759478005957412, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08159425346908011, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9950
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.247463600919871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7898673975473276, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5787703463224052, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9982302629965003, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3653643668866623, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4856348665659084, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5773296343693002, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.01777166329076696, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.413869920457827, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2857235210206509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.7485776742498476, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12531548173746598, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3373024615293563, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1311567061806573, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.14803849442402472, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3826622503605899, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2841845298290666, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3249015082147695, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7589651778907933, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.612228558031154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6855110319753349, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1033331958412178, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1802741439956264, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.16677671951958262, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7329067835921874, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1686643106870086, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.094287126449697, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7722276987697492, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3873259575874917, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6152491747381312, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3309761026020501, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.008291152094669574, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.565597618538766, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.559719832966813, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.17951305713853705, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5108694792316446, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.537106887659818, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7613830753205161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7053136862260097, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2160718606166303, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4439452391778325, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7708626573190802, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4647079045485278, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1288611830857063, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.11073757848369159, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.14803849442402472, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6462625505829102, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.4972146062697007, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8191585078320804, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1085571537209675, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.029123850960418, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.36804136276717103, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.926178423822755, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.25755544023107646, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6512312149298608, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2634802712154674, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3653643668866623, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.395809348988743, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4647079045485278, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.278436116418621, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5595912795713052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.452354508394299, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.388308693243367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8796232298524345, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.40132551013649875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.67900853469984, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1793316305984543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7613830753205161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5173490730074289, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6940943354743818, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.895927573101862, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9440
+      - {innovation: 7, source: 2, target: 6, weight: 1.5879698385112961, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7708626573190802, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
+  - id: 9964
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.182519230454912, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.029033652434398, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5275624729546586, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.889413784348648, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9441
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01742423198233156, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.878862097580784, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2318750257594933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.47630473213722846, enabled: true}
-  - id: 9442
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.003471523912565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0445025714134024, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2893680674928572, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4697143382720289, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -3.4071707172732992, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.743115194076147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0965832333843575, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9443
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 9965
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8327209886575357, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3875269010661921, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.36090912135398656, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9354597809899742, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9444
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6455247563175335, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3941374332370622, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6515525000007918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.327908536914984, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.383496120300574, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.268037936942663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5323386237928346, enabled: true}
-  - id: 9445
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5922118118096369, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7719150167186963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.483952847753082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3514557319559353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8394235255573259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.061513701752736405, enabled: true}
-  - id: 9446
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.588111572426888, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3653643668866623, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.063525836534916, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9447
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.40629623679552623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.8180902195360202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16250470962834562, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.635179458189381, enabled: true}
-  - id: 9448
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.45829376989664217, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2039171584926059, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8100736517331628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7677257853305761, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2318750257594933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5323386237928346, enabled: true}
-  - id: 9449
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3650231911876548, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4634702081912797, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8413873194311249, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9892876066302158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5296150315204026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.1831844705186727, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9450
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2571369535719719, enabled: true}
+  - id: 9966
     inputs: 5
     outputs: 2
     nodes:
@@ -1173,17 +1522,39 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.719540170102015, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8983045520789994, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.955754516794171, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5420384237176816, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.35813395702203, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9451
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.13029920607451, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9823094176754346, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.060206382124023, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0899006897573758, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.16677671951958262, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14943818693356453, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.293951370240072, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6426525459050878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9968
     inputs: 5
     outputs: 2
     nodes:
@@ -1195,39 +1566,61 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8447921743087818, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4110860861121572, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2960302290359573, enabled: true}
-  - id: 9452
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7700598801994925, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9969
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5453336707146352, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2618886231005328, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5197601645177323, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0988688367474226, enabled: true}
-  - id: 9453
+      - {innovation: 0, source: 0, target: 5, weight: 1.3329252761482087, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7708626573190802, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.06064396035320441, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7044318619491559, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.14803849442402472, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.4511632226471813, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2761012064524697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1494612222784224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9971
     inputs: 5
     outputs: 2
     nodes:
@@ -1236,262 +1629,218 @@ genomes:
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.0453296090606623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9989761367094557, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9291756382529697, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.39222105835512244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047612267422941, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.666080649992363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1257326598438986, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.01660444664869698, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.044807483183213, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.006211860482026987, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3665737035806198, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0899006897573758, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7676812755920135, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.566755904647266, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.348858925274102, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2651287900402499, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5657279851942623, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.900735082618406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5296150315204026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7470843170054675, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9971372896306473, enabled: true}
-  - id: 9454
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.15345804785755235, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.276123611224186, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7613830753205161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.06568324409863036, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2120655721478424, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7749050878201222, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2846392725509961, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8345876706973324, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.7485776742498476, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4616635066846682, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5163268393336699, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.23637466003306584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.1578144695605911, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8172495456830848, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1955437538446259, enabled: true}
+  - id: 9978
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9540136763947764, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.28298451529192303, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.791045322127177, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4362137076776917, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4196218011232749, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9455
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0900837016241396, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48534124424914193, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4564086603957682, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.28298451529192303, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.030598092090538764, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9707445556877314, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941888491020336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.14599844300257447, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9456
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6219939383572877, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.40132551013649875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8100736517331628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.603323116820229, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.08704705591966344, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5323386237928346, enabled: true}
-  - id: 9457
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7575681418581492, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.950741916308269, enabled: true}
-  - id: 9458
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.0453296090606623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.6367560475843055, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8931344066761849, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6350781415452358, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.900735082618406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.137383694909179, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7470843170054675, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.36761116200007193, enabled: true}
-  - id: 9459
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8298233165974793, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0759592159239588, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.774041320376158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9634161250166633, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.1472448581437638, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9028489584145593, enabled: true}
-  - id: 9460
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4777086217182074, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.16500974060442852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.487969368244297, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9007059615044798, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9461
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.3531385770674215, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.361100541638335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7472220849453173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.943394736001223, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9397751643106103, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9462
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.765560292746358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1802741439956264, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5328810114300686, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3653643668866623, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7124960639061757, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9452780394779776, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8370798727260966, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8870762477636287, enabled: true}
+  - id: 9980
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.004060875036662637, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3875269010661921, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.009996699471536585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6192365804358348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9463
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9963078626242399, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8392233243770413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9464
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.13789226523304488, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.148548364290795, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8100736517331628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.603323116820229, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5227330052728313, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.738965186697917, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3117191287568449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.1806857559020925, enabled: true}
-  - id: 9465
+      - {innovation: 2, source: 2, target: 5, weight: -0.039535468986909156, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7644456513559723, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.4463125713106173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15701669561579928, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3710205863882585, enabled: true}
+  - id: 9981
     inputs: 5
     outputs: 2
     nodes:
@@ -1503,306 +1852,127 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.8180902195360202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.005564811977811224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3373128740922278, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.201652796881753, enabled: true}
-  - id: 9466
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4242268623933991, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.23904686557655616, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.31683690053065755, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5275624729546586, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1530175061407115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5448828082385084, enabled: true}
-  - id: 9467
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.49446963292975094, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.8180902195360202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3373128740922278, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9468
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.1649692671717693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8596735654162666, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3451852675780874, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6899739337123887, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5323386237928346, enabled: true}
-  - id: 9469
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.204442608433874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.53186759555842, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.30974820372012524, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.9482670080982778, enabled: true}
-  - id: 9470
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.533303577329649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7248076847678051, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9471
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.0453296090606623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8983045520789994, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.26200716045521566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5296150315204026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7470843170054675, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3448806244073566, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9472
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1587773760690996, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0388822176665435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.533769135294267, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.38958505754936773, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7329700257460586, enabled: true}
+  - id: 9982
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3243003558092465, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9851580474297148, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5485353014724308, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9473
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5427641560634173, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7081282960035458, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6617734921789464, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9474
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6813499186115104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6073879758650593, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.411553540461948, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9475
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.695075331987847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.23904686557655616, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5519742485454189, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.963290736141476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.738796352897853, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.933270345073969, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.2411356908855236, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8923344209701458, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.35822237901058535, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5193165992348016, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.06270537562839162, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.03739759896044581, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.060206382124023, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8116068491629735, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.98537962595032, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.602956845742546, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.46350468364852937, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.08034545887821809, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1288611830857063, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.02778134442335034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.57072306245035, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.7485776742498476, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3173239554226586, enabled: true}
-  - id: 9476
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 9986
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4242268623933991, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.23904686557655616, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.167248812296791, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5275624729546586, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.4062115094895535, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6991001374528778, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8294950352538855, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.711711095904484, enabled: true}
-  - id: 9477
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.06443278415878279, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.0952396819553147, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6515525000007918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.443344308933574, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3684937618996449, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
-  - id: 9478
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0900837016241396, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4564086603957682, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6170435151684237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9707445556877314, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941888491020336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1325019916580974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.538917522071159, enabled: true}
-  - id: 9479
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6462625505829102, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5992328913260114, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23852597252155805, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7262141553549205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9429659311187732, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3635429798380918, enabled: true}
+  - id: 9987
     inputs: 5
     outputs: 2
     nodes:
@@ -1814,265 +1984,17 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8465885395174096, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8983045520789994, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.623870184765272, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2318750257594933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9480
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3514557319559353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9481
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4777086217182074, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3035353678094208, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08931837924262043, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7820144272235234, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8294950352538855, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
-  - id: 9482
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.0453296090606623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4634702081912797, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8413873194311249, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.900735082618406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5296150315204026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7470843170054675, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9189687839103333, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9971372896306473, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3448806244073566, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9483
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.810020757526952, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1134694977262112, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.229840060705322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13392858099496058, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.020868410151875, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.128542160302174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.25284287722649235, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3448806244073566, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: -0.35485960228790137, enabled: true}
-  - id: 9484
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.19036426696362607, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2685526758738105, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.340085671688919, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8567488665727663, enabled: true}
-  - id: 9485
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1402834470312205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9486
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.746258620253256, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9851580474297148, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.0987422797333584, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8923204387403552, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9487
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.267831352326819, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3974934953461147, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0583071202916337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.030598092090538764, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5818033612447312, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941888491020336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.538917522071159, enabled: true}
-  - id: 9488
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5453336707146352, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.473593848418529, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1168352369731889, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2100723310676997, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2595219722797315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9489
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4383383491412966, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9303648650871273, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3514557319559353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.030989643553345214, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9490
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9813152228152522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2048493779468163, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5420384237176816, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2318750257594933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7800558792636373, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9491
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3221111730669561, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23852597252155805, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12531548173746598, enabled: true}
+  - id: 9988
     inputs: 5
     outputs: 2
     nodes:
@@ -2084,203 +2006,266 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6037561597008565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9714765431343165, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21040741447905664, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.900735082618406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7808215149228176, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48047096291131064, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5455466447938664, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9971372896306473, enabled: true}
-  - id: 9492
+      - {innovation: 0, source: 0, target: 5, weight: 0.30284737749091645, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.030957093922816, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7021263934266488, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6570081595644867, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1807124657886976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 3.57214413117938, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1802741439956264, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 9989
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.21452412103117124, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7589651778907933, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9836254855398247, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3943271931406405, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.765560292746358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5680991280682434, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9959271376041893, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.763298758183376, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.6366703307843915, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5134745170878581, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4314078675302766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4647079045485278, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.6198683536978642, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.282414174688896, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.004051963731652786, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.337718558720963, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2571369535719719, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.10964624041964577, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1288611830857063, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6735965048492784, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.4511632226471813, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.7485776742498476, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12531548173746598, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7061676385162325, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1463815113860063, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5126514847148226, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.23637466003306584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5292850965864933, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5087927986802265, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976078462357213, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7589651778907933, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6570081595644867, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7583570207126773, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.765560292746358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1802741439956264, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.16677671951958262, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.01287283081190016, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1686643106870086, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8393634477164555, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8393969979317764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5470368893122216, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.449901127236533, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.201088804258073, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.29005372781464966, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.17767879764304673, enabled: false}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7584814415163188, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3787597266606036, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3006639395387508, enabled: true}
-  - id: 9493
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9434628152518973, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8861575298799464, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.40132551013649875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4866755183696523, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.08704705591966344, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9494
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5400866100551549, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4564086603957682, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6515525000007918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8100736517331628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9707445556877314, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941888491020336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.14967335589193254, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2047324713941159, enabled: true}
-  - id: 9495
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.039535468986909156, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4917416427726897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.602211444286203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.115385073172745, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9496
+      - {innovation: 4, source: 4, target: 5, weight: 1.6013996373801318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6545797055021241, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3710205863882585, enabled: true}
+  - id: 9999
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7361327798299954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.586378582235574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2924447688922225, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.18722820472499213, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9616634649048086, enabled: true}
-  - id: 9497
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.0453296090606623, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4634702081912797, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5223311003554576, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.900735082618406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5296150315204026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.98767794335683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.564020746064532, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9971372896306473, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3448806244073566, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9498
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.37569581103801064, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.08704705591966344, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1067868486392674, enabled: true}
-  - id: 9499
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.28298451529192303, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.223605100658377, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6012819879644922, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1711273958146124, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0074605339929208, enabled: true}
 species:
   - id: 0
     best_fitness: 3.508175573600449
     last_improved: 62
     created: 0
-    members: [9400, 9401, 9402, 9403, 9404, 9405, 9406, 9407, 9408, 9409, 9410, 9411, 9412, 9413, 9414, 9415, 9416, 9417, 9418, 9419, 9420, 9421, 9422, 9423, 9424, 9425, 9426, 9427, 9428, 9429, 9430, 9431, 9432, 9433, 9434, 9435, 9436, 9437, 9438, 9439, 9440, 9441, 9442, 9443, 9444, 9445, 9446, 9447, 9448, 9449, 9450, 9451, 9452, 9453, 9454, 9455, 9456, 9457, 9458, 9459, 9460, 9461, 9462, 9463, 9464, 9465, 9466, 9467, 9468, 9469, 9470, 9471, 9472, 9473, 9474, 9475, 9476, 9477, 9478, 9479, 9480, 9481, 9482, 9483, 9484, 9485, 9486, 9487, 9488, 9489, 9490, 9491, 9492, 9493, 9494, 9495, 9496, 9497, 9498, 9499]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9912, 9913, 9914, 9915, 9916, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9924, 9925, 9926, 9927, 9928, 9929, 9930, 9931, 9932, 9933, 9934, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9942, 9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9951, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9959, 9960, 9961, 9962, 9963, 9964, 9965, 9966, 9967, 9968, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
     representative:
-      id: 9313
+      id: 9872
       inputs: 5
       outputs: 2
       nodes:
@@ -2292,16 +2277,16 @@ species:
         - {id: 5, kind: output, activation: sigmoid}
         - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.180384969777716, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -1.1947718559937224, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.1790474316262861, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.858106332583986, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.0058478618138513, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.5402039951457409, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 2.269391062684536, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.3274535399487409, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -3.3169319940122524, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.3320760108421343, enabled: true}
 champion:
   fitness: 3.508175573600449
   generation: 62
@@ -2423,4 +2408,9 @@ history:
   - [91, 3.508175573600449, 0.03508682732654704, 0.34905855622277643, 0, 9100, 1, 6, 10.03, 0.07]
   - [92, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9200, 1, 6, 10.06, 0.1]
   - [93, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9300, 1, 6, 10.04, 0.15]
-# checksum fnv1a64 a833aee27fcd9877
+  - [94, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9400, 1, 6, 9.96, 0.05]
+  - [95, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9500, 1, 6, 9.92, 0.04]
+  - [96, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9600, 1, 6, 9.72, 0]
+  - [97, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9700, 1, 6, 9.74, 0]
+  - [98, 3.508175573600449, 0.03508426117637629, 0.3490588113702442, 0, 9800, 1, 6, 9.67, 0]
+# checksum fnv1a64 4f1ec7dc713c3bc5

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 95
+generation: 100
 inputs: 5
 outputs: 2
 config: |
@@ -48,8 +48,8 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 3325568062295611285 3420653715116955319 6552935079268035130 7715026632067736192 7576032145992028726 7011232345145470232 10119143548773343991 14052547839719044656 1505347457865742780 11274079231989300380 11822608885156158532 18078948079017442011 10290398055120855860 16815535613572207713 1492629836443926871 12918717898801096029 961432198303609440 3176628445927634342 8868002937653661934 14071012424858691005 313513665905164034 15289860083778155098 18092890714445548369 15597480446214159970 5598609221393447055 16732701993395103181 15287233923198354538 15234043427850833142 12781642666274810826 8994157863188218600 6636471301145534468 4713679785357620182 10112755956778560765 10628731291785101749 4349878013767716704 771053342405486494 2386272182747521399 16126062360724299649 5399650887836401916 14498532163447104220 13121387956161927322 12694405243249467814 2444706474998679906 3281357598933448923 2316078782230198480 17899032230137599640 15124382233677275940 17057912596669248628 3653570470269886816 7891376475321771923 11661228598141336217 11882811190992036054 1505160030380568462 1521391849038857204 4114954155692885178 5546414584020605462 3811661366632834043 15634739651744733376 2098101631035989182 15752504666836732498 1205374746232840748 13352602777155095121 13976678039501328719 18299478758303989106 12506536307000143718 10262837862460248966 11711961668679180712 11058193900174327477 15417113671918025439 1227567775135166521 15925674872840756125 12975301794792530535 15765634074816119145 4771033613257111167 16292816811994224098 5086488663795094888 10413739042434088751 16077428258386158552 6030642244131575899 12335467435474702609 7973773960605030270 1972214912430712391 7024852667302720440 4092564135218810529 17660100037806176069 16549727491099592916 14074808490916391692 10888199980110377815 17403880607555845608 7715885284272077777 7528607988089231277 16310084829301926030 14826284343295689395 16552480321903163938 16422492754506972070 17704506227029396835 10058886906413333711 8278696252661750679 6713686648266652950 1231858108792306687 18377852310670132207 15436848020089801609 18205806527105871852 6498855209324111799 9258529106802189775 3755422763063948740 878289719981112468 10953379575428761293 9023734425141150368 14767801606258046453 17462778645196916299 17824794100906075773 10093124370463708406 15612961482249310569 8671914473291989040 8232258218925823679 6805152315234670237 13660940795049387140 558397361383009760 11585404005862843496 7660028114669770692 4802241012588365412 4403992173001713519 5706572246333218379 9675610697959458419 13508045220394986386 4509063219132783856 10960297725798654855 145485340241644387 10968147204001546602 11540450280568462633 4049830627695496095 14943933271342232681 8489011151907773628 18079728105627779904 14893868804518486775 10013413116192500716 769702655437438975 6363369958411266963 16081693203973056139 14298981010132558061 8439995339643950301 6541056250407809483 3597770209942260583 17003277436128894246 1882578695891006762 1386472656855183125 12278016482379567619 6401673702208009913 14310784303689155930 5984887417548609176 12142009987984683209 9803915919072078792 8623729060328600677 9840375149233570897 17191140516741926052 10029416054439824117 3803493731921975876 2910399030572343968 12432850154220100683 372217167977947856 2828682118991809416 5460449456666452337 12529658322782173590 840083900680984626 16426229203799164847 464117301094801371 5358870227109099530 7402222337959439172 16572712009583758464 2892230574677373088 8238700967240479952 16838820805985314355 1590392901607474791 9086818087335514959 14785149851371156874 6737645724479278724 266765066744801184 8924424059267393673 725119538161263232 15334289648447891616 15850750393694271296 4324276017359337950 14926088505285076443 12238930794163480651 10714901371521171806 287353314218651232 1474697114667716799 14153676770040986552 6387546486882172695 12287029741025380610 17035626560118812954 6941513742493568354 18431610797493428593 4029915133538505546 8612919362138542558 8200957299216557359 8303196733355355029 11327380174034264599 11422029902350680739 13183942401386614009 15133883003647137213 15040423703910476356 17719244197142883577 9471108126213622158 7239748175643512755 14616193070330197573 4360731550610400178 13121403216812345718 2004204616886072951 15897172337344736143 14182544537875777644 9750755819669363454 2131647683000770972 2963028275656342334 1701644163179896531 7441168964067889556 9030681303001346503 14564852858555377073 13822287069618269817 7282502270059990310 1528032670697872422 15515072527663053856 2360752199784676530 17754191543998093210 16236191172747934638 8221852721191566192 1148540081861065338 442180133858346429 10590312618730749812 14488221881190874631 1589890098665580552 9069262982608790732 1079739102533036613 17944998571580643845 13691197003451251783 16929910473830740874 4385820923141431918 8842278697771693468 6270441366495571812 5029754074940610834 15589455306729169217 3442622160608996994 4396018702238031357 18213002782877500412 8087935486205914340 16107869324661131582 12436993399051706165 12678112262946902911 1904026271270080436 12528807069278305552 9479502770783896202 15380077102024745256 8572314604163354143 824485111213054217 8717947198790743119 14087439498269366138 935999290113506002 7606906953649888452 16509501381748508008 13292037181495994667 3023647061013881122 7671216085817127101 2222579464432488834 12438354402514869840 12936172057390307637 154324765240902145 840539628371537144 8041760078298837765 811195668727696265 8772609491870182520 12669394102783628289 14099631451341527571 3788152532335476837 8225782965100296460 2877568494141173936 630039643593582372 2448758334796574893 2404766485414500215 17735247376850369712 102336446419742800 4463049008313581319 10411522274858555686 16697741305548371743 6684331776370482215 3427312784040080901 15065390165496609224 6209727358835990839 13561587070897874979 12610777247722691224 9807002472277555231 6618370953043408241 12767329836211536317 162599142985548295 268032935584731757 4581051638683980908 8717869364432835614 15891144165920702342 121136799875271887 3632412353326032854 13390256831022258306 16025547173791730725 18303684417045613255 18424580617600428101 18403708782900825286 18364870160125607595 8760707609287121272 10225546223228873665 8418922481651874679 2616281190980253841 7979808949747853056 4828631687348723335 234
-next_genome_id: 9600
+rng: 1889482191152909810 15949985860751130237 8503067993663422902 8903243414216505192 10280630077431069167 3768116845919978524 12580849358636564717 12083580096612180464 3069534816237930691 10608222291756727519 9931791175951153706 6378405509819579733 11882244991972047541 15360765701260530056 2381452246075285539 12419247847872448010 5890797706511882479 1748075982881276365 12639297771835167690 13028689249504447292 15430207805149447364 9054649860926503154 9479113377905613215 7946259229360861003 16783720305836184357 13498954227749705226 13770424105294421066 12517429754449752354 8348691653369643835 16483261831090767020 16834327599373756442 6492942377407525425 5777824525727719296 6681249433180136372 15943822230369770725 4092707699850880666 17805193373304599446 13077902736648660997 3688591940437243878 17392243264078245417 1261520780084799134 12707379958958816821 7403672010552528348 12436596618086078829 8934062797323512962 15123076008887556153 12488343165591522359 1663123742045109260 16709559675323331506 13446435138338984825 9227190835225965260 15879319096426799521 2851187714457858101 15418244176239413605 14428520850811809970 13764944464738463411 1962789296213336097 10627597724605861507 1338205864212856783 16475293851086563665 8861113202516835235 7535540125689483374 11484098607781671170 333081305826736900 12185242786800546502 17904374943219997737 3914334970457241279 17550934398407706770 5928839549542228872 7025119063327607640 3471105440581930377 13330239005909431542 12160034380508759745 1484465664141137078 14985089126918171319 10394332342133947492 411340346181211936 1669697462869328024 6785728820936391034 15296123278840854451 1042575429070763656 9186286270231652465 2201590962321005917 13294135951163216479 5829261547065846508 1397323475904462663 9983139046884576187 11480799420917003728 12144912873914989855 1816895238410464668 2624059294077183944 7209121578728408808 7952045386291343156 5293486329811956030 6867596191586802224 984917997336600954 17958894221937473995 2019782934777531546 1031955348143372835 4362857718044337516 9488575489547023078 16786999081308474586 11126000660043958200 1425173142028495617 4511232160085799356 7945374896407577949 12192748088093658977 8444701678764043564 14286156138719731205 5279291092040565463 18146050302808134515 17813749071696969701 3430031510786616448 1961517534444698269 3130287381163245291 17679440004414583311 13795826144090046383 11781190668601123182 17201434228420415295 11144115708139849830 17738670931673220052 5730378247165161699 3735590115849760940 3553500602282624280 6742409930912684087 8390032724284907248 3669037269347918064 4578334487677589466 18017694427881787692 6219149510163913241 9819926688158955195 15194900904689461574 458368831120101317 11545908879676404841 10069211838989932487 17215700780309068708 118802729700582597 10869167007556152461 3698797673004202391 2433058045826595854 11706792350899997796 6322568479660956387 18194220395003594162 7281224496176684495 8856566543456110272 16481548182870548735 2264691045087688632 11811083335140776567 5671397478061251150 1875807654623437216 12426667551373443275 13663504827857920984 15165395779617387463 17242215397281407370 17569835910772979027 344961108109663023 6435530058358683434 14692754983459560254 11624677128162528515 15832011865885792920 12327365935900859645 295929877125773616 17475044930485265746 14841522044453224466 18002948731180671379 3194444598019413401 14681863222113564779 16283843639482510224 8069612215921116603 17448953168101110298 14568342994044241396 15946559790252993585 4850548586416582539 11041963048910650401 10126486358505401983 17759574724679848194 5797769904417144306 17297123680503842032 3175706769529165781 16982902717012548200 5063754703747711978 15391816057331698519 5330477582320019019 3744552900692846714 3311757340743085279 8554138207071158010 12810419592297227879 14012286597944270774 14039365272181750430 6255244824691911433 2554188009989345614 10316450013979195065 6189353623291935155 16523536185961537623 6734068777627782998 437512179395381994 965936598347087927 8990097367124719568 5385518462387356332 251803197036379960 10397424963255480012 5871460876277861955 7463492965693606483 18110508266118848505 505415493229242920 7831086486213381378 15841679770070261380 15507832131419630820 8098113735189830935 12827168899623455685 368377032009147817 1269422705652676319 906671035922810764 6890482711082957949 17913098641752485973 2217221331786489377 16940440514375547943 12211578985131972123 15795241569877255142 1357683077304938911 12958666084780336392 16837388313079795503 13438322382029901816 13401072158008391024 16411575080726069395 12642690842681505186 15006848830651620179 5652237591783422578 12129169768709841373 14100815979214851086 15541682758136873247 14221288666764376558 774508308775050307 2006038989698991128 5050913611322797700 891744665384290577 16386970783131599994 734999118947587163 17182684643773474871 2623331319031348195 10127896464051531761 9128257107882928166 816387905832863040 7794957488933995409 5974065987283089304 15654660093528079503 5363736270397148735 14959216137719082290 1212888780278808176 9604271218874314777 17217172304131391479 18071051372637383013 12593804043215091856 5966042113832109472 16503651582365480115 12665266118417083077 8748704774701040393 6050549746346533924 2045868863289360838 2637214822677427571 11159129550719061510 17846772283236366994 2435400314918742927 10337409556783658886 9884546212997056863 430031170636941389 3212939446932876046 14378795874721870926 11015841740230536508 2805254723981351745 4489685738456220686 340638413637151468 14941557307550996767 18134104273642264585 3993264393713106970 5098542442321233970 1156860771631366476 6487019267100154622 792224005246844503 4252310293804797567 18276287982276305921 8249187422148766000 4198875750035619227 12571043601958912396 9892498347856164744 17182480855254196183 16380933050278801365 10056162323887095216 15690608996018247348 12286124254768546804 5883083232679035409 5309202015337834163 8610447768410579915 236758971145272222 6625349867391696185 6684567487664484112 18179195394339993480 2603446380528661854 17138153458973354872 11642757281020979007 14688721339912489614 10608510686554805943 8747974432643400300 5794771817093739031 2131693722192912857 2788773911661953707 12813800831025829714 9229323510401409749 8363510242840862869 6683519361613063276 15559412228933315376 2141944565190352342 2
+next_genome_id: 10100
 next_species_id: 16
 threshold: 6
 innovations:
@@ -58,7 +58,7 @@ innovations:
   connections: [[0, 5, 0], [0, 6, 5], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 7, 10], [1, 8, 12], [2, 5, 2], [2, 6, 7], [2, 10, 16], [3, 5, 3], [3, 6, 8], [3, 11, 18], [3, 13, 22], [4, 5, 4], [4, 6, 9], [4, 12, 20], [4, 14, 24], [7, 6, 11], [8, 5, 13], [9, 5, 15], [10, 6, 17], [11, 6, 19], [12, 5, 21], [13, 5, 23], [14, 6, 25]]
   splits: [[0, 5, 9], [1, 5, 8], [1, 6, 7], [2, 6, 10], [3, 5, 13], [3, 6, 11], [4, 5, 12], [4, 6, 14]]
 genomes:
-  - id: 9500
+  - id: 10000
     inputs: 5
     outputs: 2
     nodes:
@@ -80,359 +80,447 @@ genomes:
       - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9501
+  - id: 10001
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.06443278415878279, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.0952396819553147, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0698671830453323, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0473737013072422, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
-  - id: 9502
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9216453684303543, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5126514847148226, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.23637466003306584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5292850965864933, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.33223241646046553, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3611481564731513, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7970139405166826, enabled: true}
-  - id: 9503
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sine}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6165986606648395, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.5595912795713052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7635093798245483, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.7366613737826726, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8813649562506191, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6802238018691267, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6862513182577529, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3434961567708347, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40002517234036494, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2930629104110658, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7857053447202431, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08159425346908011, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.20572744294238396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4378626021089015, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0268369643969657, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: -0.005589106072657918, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.465736304555932, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.1859416968319683, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.042192206093431, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2888107461072537, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8389880744078504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4653497785028504, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.12580466017463376, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.844353085725843, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5470368893122216, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.449901127236533, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.388308693243367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5201918737182661, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9216453684303543, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0486988450326697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: -0.04087481271266258, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7700598801994925, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1985476339276715, enabled: true}
-  - id: 9504
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4902036935578287, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7930681698885086, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7685347390360209, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8513231977492068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1533971323811592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.58627029021597, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.15582605529444932, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0472192994596248, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4756462994810732, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5837661644684913, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.367526883603117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7381383487016135, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8644945327698788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3330612345984797, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08168025037324211, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10012
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0577336223180054, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.223605100658377, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3808878753811904, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.41716740238496997, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9505
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.003471523912565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0445025714134024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8608535006824505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4697143382720289, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.5286788661484896, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5246615601019213, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6181379698696562, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3480681238716363, enabled: true}
-  - id: 9506
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3875269010661921, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.36090912135398656, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5111972390853259, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9963078626242399, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8392233243770413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9507
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.184343943691011, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.683054841598481, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.17332272697525397, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.602211444286203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9508
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6424287965624478, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.237876584318374, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8318139512232708, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5762968996653686, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9509
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8196315109404224, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8679037611403331, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9872740499897033, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7636563291512313, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7851125629784086, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9510
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4021893461155743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3191056731659925, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5877946526851054, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.174009285276246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0473737013072422, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38721599392484063, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9511
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9534844836707583, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4985474541803656, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8862147463443772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.115385073172745, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9512
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6558213167451812, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.82398350365083, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.8624666437284447, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9513
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7361327798299954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.586378582235574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3520982954067107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2924447688922225, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7820705169592147, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2390065296189627, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3950249153060885, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9616634649048086, enabled: true}
-  - id: 9514
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.46410308125432853, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4917416427726897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.602211444286203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8488761306107012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1699937979577468, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9515
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9601441585336328, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.680743598498226, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7389948013697426, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.12912430639731, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35239603651290663, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9516
+  - id: 10013
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.259999218973256, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.6696164185000635, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5470368893122216, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0628589933064643, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2018939009224696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3720213016419134, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.14784719923726453, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0432371362946045, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1402602235536032, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8054048562832146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9997620989065311, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.079414815599608, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5826027653802759, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4406379676926573, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.33408898804231835, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5485887147085995, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.267211383647865, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2233088168022004, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8237786268993927, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.30284737749091645, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.008291152094669574, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9646800222707346, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.047514700951262, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6469971293586986, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.33296608931085, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08168025037324211, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4258289885472156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9759478005957412, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4766161583852115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.45997373034501937, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.08819945839019824, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.533303577329649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7248076847678051, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.586378582235574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8364055992059243, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3266267070040496, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.302464852808144, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9616634649048086, enabled: true}
-  - id: 9517
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5657279851942623, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6469971293586986, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9905358754701372, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5843753139969465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.31569697334195057, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10021
     inputs: 5
     outputs: 2
     nodes:
@@ -442,1000 +530,133 @@ genomes:
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 8, kind: hidden, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4021893461155743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9410514968482355, enabled: false}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.47263259875619656, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0473737013072422, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8531251339566046, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6250939555404239, enabled: true}
-      - {innovation: 12, source: 1, target: 8, weight: 1, enabled: true}
-      - {innovation: 13, source: 8, target: 5, weight: -0.9410514968482355, enabled: true}
-  - id: 9518
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.08522335192308172, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6258514049096269, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.36090912135398656, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19009382781793405, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.299570631088349, enabled: true}
-  - id: 9519
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0352933105264608, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4917416427726897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2600052578803642, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9520
+      - {innovation: 0, source: 0, target: 5, weight: 0.4277626025345448, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8401774894090919, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0260857702991903, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7130907189718458, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.237979280684233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.940547956565828, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4787949230764883, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7095650952705455, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10022
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5683569639794348, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8302627087805978, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.240364213399583, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4378961813594476, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9465560033638781, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3255876342585629, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9521
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7376915757304789, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.020380445982533857, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8100736517331628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.603323116820229, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5227330052728313, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.738965186697917, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.04534285585156084, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.1806857559020925, enabled: true}
-  - id: 9522
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.13789226523304488, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.799571461142864, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.148548364290795, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.7219019612635056, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.603323116820229, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5227330052728313, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.890075862005181, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3117191287568449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.1806857559020925, enabled: true}
-  - id: 9523
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8327209886575357, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.48442028075821925, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1438630689413176, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9524
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3924767011635522, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6663935057234087, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.411553540461948, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.743115194076147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9148267111447108, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9525
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6813499186115104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6073879758650593, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4861679666923202, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9702717928860694, enabled: true}
-  - id: 9526
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.15462432737957732, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6737801404365937, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9527
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.796528258111767, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9963078626242399, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8392233243770413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
-  - id: 9528
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.003471523912565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.08819970613797398, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4697143382720289, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.640817889961041, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4071707172732992, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.31606054481538304, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8405352900979038, enabled: true}
-  - id: 9529
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3967905350777055, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.123119490012943, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.785387814767151, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.49607244309119336, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3255876342585629, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9530
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.0841015954401565, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5435439720971955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26312654025474214, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3459340249596377, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8299902298466713, enabled: true}
-  - id: 9531
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9335607654243003, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.020620238374176, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1976058788576518, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.674160088920069, enabled: true}
-  - id: 9532
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9317367712456797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1416860620041307, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8392233243770413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1198522940257158, enabled: true}
-  - id: 9533
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.757273204894324, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9354597809899742, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8859078437516436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9534
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0448413150422649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.586378582235574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9616634649048086, enabled: true}
-  - id: 9535
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2170253839707006, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.026618640248788, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4917416427726897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.602211444286203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6012819879644922, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.07928477999327255, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9853638865947031, enabled: true}
-  - id: 9536
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8120055512420414, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3611481564731513, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.34688158749015796, enabled: true}
-  - id: 9537
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.533303577329649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3611481564731513, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.3680933274269584, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7961336290857068, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3737386384916413, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7140386063376196, enabled: true}
-  - id: 9538
+      - {innovation: 0, source: 0, target: 5, weight: 0.4258289885472156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9759478005957412, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.263941918106415, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.07558172196834223, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10023
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5973537798018986, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6813499186115104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5007156132096705, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.411553540461948, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9539
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.457944094478745, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8432598767632155, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.543377172772717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5316854667353574, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.717288225830273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.004173089087381288, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9540
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9456419677657444, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9193774449389593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.11517644950376052, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.19660684724431868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1776414946059962, enabled: true}
-  - id: 9541
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1555199588115954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9942539721889871, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7560396892273336, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9836425691759849, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.240364213399583, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7000764038046186, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.014490127989596313, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9831625812726135, enabled: true}
-  - id: 9542
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6401486594705141, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8218317000030682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.34355535846515883, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4071707172732992, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.182551926276435, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.08948782537910915, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.37100934076896186, enabled: true}
-  - id: 9543
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4512517504881388, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.042192206093431, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5511181285879494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10024
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.24911471734392787, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8927023664945074, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8287878336136771, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2776694475919546, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.013714473519701, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6204893749941043, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.44850028680082965, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30855582516081104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.697188137405226, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.11517644950376052, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6042417783972618, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7831326578638559, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.703783185609529, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9544
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8120055512420414, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.043207824655156046, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3611481564731513, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7884918353590111, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.14318949610802, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9545
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5273353795329883, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0473737013072422, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.10689985944423275, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8531251339566046, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3687285487409766, enabled: true}
-  - id: 9546
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.238182889211564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.11517644950376052, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8736363603251391, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.324496352628547, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.703783185609529, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.26393666356571177, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8109447768718487, enabled: true}
-  - id: 9547
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9806735351368647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0445025714134024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4071707172732992, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.743115194076147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3708884374434671, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9548
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.9571129124718396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3616828742879664, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.1798414685236804, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5492324352678312, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.07490128857256, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9549
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.06443278415878279, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.021282816345504663, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1508147130263189, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.4655005811163453, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6127152103167215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.05018865223020308, enabled: true}
-  - id: 9550
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8502056766481232, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.188091502127193, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10026
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.533303577329649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7248076847678051, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8531251339566046, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9551
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4096807155183724, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.094060100974733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9354597809899742, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9552
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0453001529815682, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4917416427726897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.602211444286203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8186012287724312, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.115385073172745, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6015364513003202, enabled: true}
-  - id: 9553
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.362980439716166, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5519247802766828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06289096296026353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9554
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.13789226523304488, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.006513324680172, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.148186469882344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6515525000007918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8100736517331628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0894538235146185, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5111837234884125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.094931492313861, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2796876089969866, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7584813701150335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.688708549833114, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5637825615038452, enabled: true}
-  - id: 9555
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5009902405110305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0135578872583846, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.680743598498226, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3596246975667172, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.12912430639731, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9556
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.13789226523304488, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0777806129605754, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6524219542242439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7055696327891828, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4917416427726897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.1005331341754365, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5227330052728313, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8942312372441851, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3117191287568449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7471470475318687, enabled: true}
-  - id: 9557
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4021893461155743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.828656289764283, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8120055512420414, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7449619141089869, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5186376309135172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0667074461556796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.636049359739916, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1186845072683962, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9558
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6813499186115104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5487888239885087, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.073941697415942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.411553540461948, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9076713652904573, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8845355984358845, enabled: true}
-  - id: 9559
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.003471523912565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0445025714134024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14803849442402472, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4071707172732992, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.743115194076147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9829263718146164, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7175295054695945, enabled: true}
-  - id: 9560
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 10027
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.28298451529192303, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.374755597560555, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6012819879644922, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.765560292746358, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9561
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2120504016352236, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8865132780701246, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0484931475220958, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.888766253124433, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.18722820472499213, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.09871578704473438, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9562
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
@@ -1443,215 +664,17 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.2674712131261523, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3514557319559353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2617534162455972, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5201211545869102, enabled: true}
-  - id: 9563
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.586378582235574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5452639678491598, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2924447688922225, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.650245061267062, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1050601328765903, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9616634649048086, enabled: true}
-  - id: 9564
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.0952396819553147, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.28298451529192303, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.223605100658377, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6012819879644922, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3684937618996449, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.125077721818195, enabled: true}
-  - id: 9565
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.756135998121668, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7942292921663507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7934255343654715, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.043256932192640596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5150287747278348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8531251339566046, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.48280439061373004, enabled: true}
-  - id: 9566
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.920538293074193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38819140215476095, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1568854378446412, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5938238182457796, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9354597809899742, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11436151427127061, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9567
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.533303577329649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7248076847678051, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.122960490549102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.872592093783024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4441907456418073, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1593816627013123, enabled: true}
-  - id: 9568
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4021893461155743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.168266601969336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6813499186115104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.09616577598895326, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.411553540461948, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8531251339566046, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9351162273953233, enabled: true}
-  - id: 9569
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7838472679472406, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2729822491620648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1312366329599426, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1402834470312205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9570
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.048532411688020693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9420273031434672, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.196983844714823, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9571
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1858760014294354, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2354990079624642, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2650959200156375, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3712959349368722, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9572
+      - {innovation: 3, source: 3, target: 5, weight: 0.7130907189718458, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0077922770972791, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.940547956565828, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7622131319458617, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6081580710406896, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10028
     inputs: 5
     outputs: 2
     nodes:
@@ -1661,41 +684,261 @@ genomes:
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0995775207259535, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2651287900402499, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5657279851942623, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7035317428196395, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07695276359825726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1503268091973253, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3616828742879664, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9266521868671421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9529291391299415, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3485242679438314, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.02739587634185, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7061676385162325, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1463815113860063, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5126514847148226, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5292850965864933, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3946736437502633, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.449901127236533, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3787712014710982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3408117018947672, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8650748308091905, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.15690945815708174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5470368893122216, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0432371362946045, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.811663342557811, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6728571468342611, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.03779075476307958, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7288350871213867, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.33296608931085, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.23397866123427957, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3202955109083172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1042055718224226, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6096391405727941, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.101890809080734, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1463815113860063, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1285212482210976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7227307235923386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5243473195249391, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5292850965864933, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.03225215379089075, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.276123611224186, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.246725795618397, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5057533999690604, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8092703643722383, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.703783185609529, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
-  - id: 9573
+      - {innovation: 4, source: 4, target: 5, weight: 1.2589003054894834, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.11379509027773249, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3821127341643651, enabled: true}
+  - id: 10037
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.11651585775533724, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.10885639122797558, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.033169319119165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8197971303703425, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2646848012340224, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1116764616163386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19672999294547244, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8013329408984695, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5882197384689714, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5309566840133466, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8985802037624664, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0764282771023281, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.7667240091186103, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9574
+  - id: 10039
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9216453684303543, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.300958813755381, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8551298781352688, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10040
     inputs: 5
     outputs: 2
     nodes:
@@ -1708,38 +951,104 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2949197907929897, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5880925437688851, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15323746893935086, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.443344308933574, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.032512937376808, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9575
+      - {innovation: 1, source: 1, target: 5, weight: 2.0894538235146185, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.24021349952977283, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7486887428113644, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5371220047791365, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6442579078002513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4766161583852115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.042192206093431, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.34435156538470285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08369121588715767, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.665811568749648, enabled: true}
+  - id: 10042
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5595912795713052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.452354508394299, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.28339133561944485, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.388308693243367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7932261268897792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8938199215611968, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4653497785028504, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.534633307762984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.73195818072977, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3024114202255253, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.851147379119395, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1669496525648635, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.240364213399583, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1229728588278434, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.145279421723231, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9576
+      - {innovation: 0, source: 0, target: 5, weight: 1.147175373933192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1342561484519165, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.03779075476307958, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6469971293586986, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.212232451412155, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8550331853772905, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.22606095601014276, enabled: true}
+  - id: 10045
     inputs: 5
     outputs: 2
     nodes:
@@ -1747,65 +1056,109 @@ genomes:
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.533303577329649, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.24447249234663498, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3953758406132626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.603323116820229, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.738965186697917, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3117191287568449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.1806857559020925, enabled: true}
-  - id: 9577
+      - {innovation: 0, source: 0, target: 5, weight: 1.2019092352552048, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.240668390057285, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9529291391299415, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.891831432591255, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5595912795713052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9569743024727605, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.417991827361832, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.388308693243367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4048127752131234, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.42938260046809706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2289219923687642, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.033131904445293, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7191878856178415, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0432371362946045, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10048
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2079977442268446, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.143991821766691, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0473737013072422, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7444725485974644, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8410486910045527, enabled: true}
-  - id: 9578
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.08207343313158122, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1250434673002505, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7198213424793938, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.404515268105048, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7678603528258261, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10049
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.5334871545749245, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5236807726016846, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4767619120003728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9579
+      - {innovation: 0, source: 0, target: 5, weight: 1.5595912795713052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.452354508394299, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8495450904783091, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.388308693243367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 10050
     inputs: 5
     outputs: 2
     nodes:
@@ -1817,17 +1170,39 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.003471523912565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0445025714134024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38002561000536994, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4697143382720289, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.614216545491478, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3923768783161766, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.743115194076147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9580
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.15947267598568426, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5835296588102614, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.278436116418621, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8086854572639876, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6594103155609934, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7602682345836076, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2768915265105694, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.472126629878285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9352453347926075, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.635702658455602, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10052
     inputs: 5
     outputs: 2
     nodes:
@@ -1835,21 +1210,395 @@ genomes:
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.952000428018569, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.437408645577509, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.40490598552298485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1402834470312205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6938584537262282, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.003680057528659, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.330154535807038, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2651287900402499, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.12982138918249014, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9398824517176396, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0432371362946045, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.539935566375951, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0716082857026157, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7837247127983704, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.676195356699957, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.228087908085858, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.321114014686607, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.472126629878285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1866441347515815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0042068245185347, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241386200575639, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.34762336246072356, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9529291391299415, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9216453684303543, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2094007008494627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5177395572936427, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27019576475364654, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8967608946433135, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2651287900402499, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6287404391232313, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5519584013992659, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.276123611224186, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4986004690907427, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.633146821008729, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241386200575639, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.112134790037569, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6356178041625747, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5903300467448083, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7005753486570991, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7061676385162325, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5111837234884125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.7271693834664674, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5111147604920414, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1403063811485978, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6042499079714876, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1463815113860063, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.4615072446793227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.20554595701412204, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5292850965864933, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45231180213785405, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3616828742879664, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2871094802056058, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.18990373427170404, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7637780425074614, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.0142639034403014, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8456691122008111, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9581
+  - id: 10063
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7894180282124061, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.002228081809319, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5625560566457651, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5126514847148226, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9829263718146164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8416914772891806, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.17533282392169, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9829263718146164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5543405486358777, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3652510215396687, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.918417678192698, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8207536257488184, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6211395202534286, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.15183340113603, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.293852213645412, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.10609981433071991, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.817087106302324, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8654531811031876, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: -0.005589106072657918, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9014607502987178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7700598801994925, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.09562939802118789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.954360434024003, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7061676385162325, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9193412023113225, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.43306959929285216, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.940547956565828, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.23637466003306584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7718546253794181, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2870077555429652, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6442579078002513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.228045354456985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.388308693243367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3426189444752278, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.980960358111488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9510070786743042, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.22606095601014276, enabled: true}
+  - id: 10070
     inputs: 5
     outputs: 2
     nodes:
@@ -1861,193 +1610,61 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5227268872868706, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9211313051483068, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.975254388859244, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.36090912135398656, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7268873327669567, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.5240265118208933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.890823035305026, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9582
+      - {innovation: 0, source: 0, target: 5, weight: 0.5808690938888614, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.815478977738416, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6757640453484182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211425155136445, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7809893957297374, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23143276677836622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8132592969929686, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4761429532014619, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1193465493521606, enabled: true}
+  - id: 10071
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5008337782373422, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.549959775422417, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.32129187215309263, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.452354508394299, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7791329683955002, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35573686869261933, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.715414806576867, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.09575321013240212, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7130907189718458, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7212297880027223, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5465902561515266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.744915078797908, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9583
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7361327798299954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.586378582235574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2924447688922225, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.24981387968432506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4120882703695453, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9616634649048086, enabled: true}
-  - id: 9584
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.40281958583586475, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8759149588980426, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1402834470312205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8955325881955383, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9585
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8120055512420414, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3434521232380807, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6934743104809726, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6012819879644922, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8960852121445695, enabled: true}
-  - id: 9586
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7400373715137463, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8474119341718549, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.240364213399583, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2233193420561241, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.145279421723231, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4120784886529671, enabled: true}
-  - id: 9587
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3288582905510429, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5850669583224601, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7126230878252677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6299990396431214, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9588
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4021893461155743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9806002694047194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.507732107610079, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6025287891963916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.627173938678887, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4132835942385147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.755488348956884, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3620533635456882, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9589
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5036347308686941, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7832482588439305, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.49031803030682086, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8392233243770413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9590
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10073
     inputs: 5
     outputs: 2
     nodes:
@@ -2055,200 +1672,439 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.014717130174855, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7248076847678051, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0251999081179217, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.04440436484002891, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.059046802307069, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3146020290869078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8864979996581368, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2652494965780363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2646857295977427, enabled: true}
-  - id: 9591
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4766161583852115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.278436116418621, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.22606095601014276, enabled: true}
+  - id: 10074
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5836683612535906, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0894538235146185, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.41644199538155235, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2912299316516036, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.162213882307295, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2810827577484586, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.333762040862255, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.580361453086323, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.4258289885472156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9739328323567373, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3434961567708347, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3121325816226309, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3257414331011349, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1792855799397137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8124791020003098, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9592
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4786894523603821, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.63081264806147, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08159425346908011, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.449901127236533, enabled: true}
+  - id: 10076
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0894538235146185, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.24886630360527995, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6878233642445098, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6519459435009431, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.04421694461890402, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08168025037324211, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 2.43381799784929, enabled: true}
+  - id: 10077
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.02494947107694956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1782980803318273, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2412578788305355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25135807686326295, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21069603479286353, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5261587129997687, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9783228382094444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4412757263785518, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9941830917001984, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5397318401242781, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9823530323834886, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1056096332545102, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3237717883674647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.378933069349622, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1402834470312205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9325075273079817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.068838328545692, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4825531656184752, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4766161583852115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.26627784753970557, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9593
+  - id: 10080
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.44279665336827845, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5111837234884125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8954605200718876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.733004356855348, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.0515901105740556, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.932169535363156, enabled: true}
+  - id: 10081
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3072177441125112, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7130907189718458, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.581525040142158, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7273789658449665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.523358924287478, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3650231911876548, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.384947663176625, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.104582496703322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.32051695880638353, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9608163238527022, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.1766864805284618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6410288516243845, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.12912430639731, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.49169573622136775, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
-  - id: 9594
+      - {innovation: 0, source: 0, target: 5, weight: 0.676195356699957, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7184334925323935, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8507144587914548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.844345216091107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0471042884867572, enabled: true}
+  - id: 10083
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2651287900402499, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5657279851942623, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.207327721306025, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.875360303265299, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.15345804785755235, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0652440510558068, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3094890879519785, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.276123611224186, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.343967566628154, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2955438155315389, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3669677387944317, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.12047285867452363, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7458183575536379, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.276123611224186, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.884342691292725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8327209886575357, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3875269010661921, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.36090912135398656, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3862274116481728, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6232548092963859, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.29972317420477, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4160435607464449, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.0802931278533674, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1124291555697072, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.012549043298459, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3169118746698124, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.41376541283018364, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.06889282107217018, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9595
+  - id: 10086
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46397773672398746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -4.096986698490218, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0769951994446443, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 3.088937699925619, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.240364213399583, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2233193420561241, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.145279421723231, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: false}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1307501442378534, enabled: true}
-  - id: 9596
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1321171494469895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4976426519864758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4766161583852115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.706419633662872, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7724115625902814, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 10087
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 11, kind: hidden, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9601441585336328, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.2250097141809277, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9323458300778911, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1388573437026006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.785387814767151, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0081109230218246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5295677776951212, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.464949777442079, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2595219722797315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9305024066546503, enabled: true}
-      - {innovation: 18, source: 3, target: 11, weight: 1.3255876342585629, enabled: true}
-      - {innovation: 19, source: 11, target: 6, weight: 0.5904252182704725, enabled: true}
-  - id: 9597
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9095824166858129, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5032137701439443, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.123714922729107, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.513970767469034, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8246057524785473, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 10088
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8060737403568066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06147303214135208, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.005056935042833777, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2233193420561241, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3303162039828209, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9598
+      - {innovation: 0, source: 0, target: 5, weight: 1.5595912795713052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.432999672754511, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1782980803318273, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9856993148521521, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3318206040223144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.18067015500316702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9248051951934516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3633529430509258, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.252013078577752, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8801299257384958, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.0256484195031097, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.278436116418621, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3619794003551164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7898958875098221, enabled: true}
+  - id: 10090
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.8906407899694602, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.289267475288271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6813499186115104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8408850939465263, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7003165785633421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.12580143498916696, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.411553540461948, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.0398279273729622, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.18950933280562554, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
-  - id: 9599
+  - id: 10091
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0774399486539585, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8092361685700797, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3885924737701316, enabled: true}
+  - id: 10092
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.08583203639713965, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6442579078002513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.560333334196712, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7147931081572365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 2
     nodes:
@@ -2260,45 +2116,177 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.845428235530286, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.141541153397179, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.4258289885472156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5547894535638329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3616828742879664, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.357572980165905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5015806132760976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.47976353058340643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.8062862021235135, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08159425346908011, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0510557386703148, enabled: true}
+  - id: 10094
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9285689485395392, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.102673599236561, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8114577214403212, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.4436472864311365, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9963078626242399, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.7400125731751281, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2603588753039563, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.742797405063912, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5288698586858605, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15768057101142724, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6442579078002513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.968517207810312, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6012688716869358, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5771252619346696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08168025037324211, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: 0.22606095601014276, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8752459189448233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8305733625191095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9216453684303543, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5965288636365775, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7585078704748642, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9529291391299415, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4647006471377628, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5772042947766205, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3212022215311034, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: -0.0010019781234663627, enabled: true}
+  - id: 10097
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3979745571873834, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.49573724375363293, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358330920711828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.219185620412018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5410507422728053, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5441874619104347, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8654531811031876, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6427537452521979, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.77230395380881, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142980224319881, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1693275233735303, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5111837234884125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9549807554049984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5041247072078625, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5248408547599253, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4012751664939921, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5777759799114239, enabled: false}
+      - {innovation: 9, source: 4, target: 6, weight: -0.005589106072657918, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7223547342432677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0894538235146185, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5111837234884125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6248714454959184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.27432129985127, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5864353411262466, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4818711341472138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.816116394892712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1331297436908277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
 species:
   - id: 0
     best_fitness: 3.508175573600449
     last_improved: 62
     created: 0
-    members: [9500, 9501, 9502, 9503, 9504, 9505, 9506, 9507, 9508, 9509, 9510, 9511, 9512, 9513, 9514, 9515, 9516, 9517, 9518, 9519, 9520, 9521, 9522, 9523, 9524, 9525, 9526, 9527, 9528, 9529, 9530, 9531, 9532, 9533, 9534, 9535, 9536, 9537, 9538, 9539, 9540, 9541, 9542, 9543, 9544, 9545, 9546, 9547, 9548, 9549, 9550, 9551, 9552, 9553, 9554, 9555, 9556, 9557, 9558, 9559, 9560, 9561, 9562, 9563, 9564, 9565, 9566, 9567, 9568, 9569, 9570, 9571, 9572, 9573, 9574, 9575, 9576, 9577, 9578, 9579, 9580, 9581, 9582, 9583, 9584, 9585, 9586, 9587, 9588, 9589, 9590, 9591, 9592, 9593, 9594, 9595, 9596, 9597, 9598, 9599]
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
     representative:
-      id: 9463
+      id: 9924
       inputs: 5
       outputs: 2
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: cosine}
         - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: gaussian}
         - {id: 5, kind: output, activation: sigmoid}
         - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.518348348166245, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.7369721735931344, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.8306083293529871, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.36218830538548774, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.8651578076808247, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.9849117322205512, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.9963078626242399, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.8392233243770413, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5904252182704725, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.1152977035993947, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.8467297794366344, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.20636515337518924, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.8842588899250835, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.004051963731652786, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.1384975498666219, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.267907868973616, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.32767039196397374, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.4034691266867116, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.566755904647266, enabled: false}
+        - {innovation: 9, source: 4, target: 6, weight: 1.2571369535719719, enabled: true}
 champion:
   fitness: 3.508175573600449
   generation: 62
@@ -2421,4 +2409,9 @@ history:
   - [92, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9200, 1, 6, 10.06, 0.1]
   - [93, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9300, 1, 6, 10.04, 0.15]
   - [94, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9400, 1, 6, 9.96, 0.05]
-# checksum fnv1a64 df505e24f8124178
+  - [95, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9500, 1, 6, 9.92, 0.04]
+  - [96, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9600, 1, 6, 9.72, 0]
+  - [97, 3.508175573600449, 0.03508175573600449, 0.3490590622896755, 0, 9700, 1, 6, 9.74, 0]
+  - [98, 3.508175573600449, 0.03508426117637629, 0.3490588113702442, 0, 9800, 1, 6, 9.67, 0]
+  - [99, 3.508175573600449, 0.03527265112233159, 0.3490450439982246, 0, 9900, 1, 6, 9.72, 0]
+# checksum fnv1a64 3f11a8a4a2f66ba0

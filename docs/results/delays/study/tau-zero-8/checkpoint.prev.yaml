@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 78
+generation: 99
 inputs: 5
 outputs: 4
 config: |
@@ -48,17 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 16853613245665637464 12733611503948192342 17923990038240575289 1534276512153427943 12179910087401878591 7253828999320116024 4563723520380137016 914224314499965115 2673868196122141681 11750744161538141096 2965180434431812033 3812277797983638278 6137393556000739557 1008604194499658348 10682047473120166303 11593023438209529299 194693706392733639 17598217159209107353 3254566724763847301 7487635860668319423 6490705213630166467 12941969815557138139 8905192667343211685 9994710573309585299 1463256046812230113 16865535583583697188 2980390095827103232 4780284398850749306 6917666831672906811 16033331679447329013 3908474457159157384 4074649279707051104 10451813865780386586 7721797878935531938 5815362510330167030 14419154305627500116 11050744893676538257 1094871256260301788 11784488049266961982 4881511539339735530 1889493155418222442 12680424044407253906 15186015232308563080 5455503631934678673 14204036736235420324 7864149880741706747 17304847828085547111 231050021690421702 13380882469800216463 8139142430221598389 10017931997278868297 11828435027470823267 14826375104696684180 17664116433281309722 6037738261541150505 10824645094655594738 4958031697339647969 10230550420855554205 14674654692866319623 8178904230811767674 9398817299185068363 6854308965534876016 17661724418526235750 15102532592390673825 17226936681887219709 9796439351046532176 13034083309287516282 142385846394489440 9898335488397233942 10944026286712195684 10276399631465976315 16019669074996147519 6675609803311815669 5958082507827557082 12542268531752198870 2605909447764736216 12792849723913905355 16920023713142923806 5149704211901915240 16714116270027720073 4428671011177720231 9310352765122726370 16347560245961504109 7865597273838850548 2126785287299171736 7783873786497807380 17052187888455516956 13643284593625933669 824617313607353070 6763815825565100501 9660382239919619218 17006154788452869751 14616695923219035123 12387432426836116308 6474961614625078884 2348131776375537450 17322034835284742235 8305007004294372860 1536880569302071235 2678482792599452601 16380076248084333538 6602585214947350656 2540235593702407651 12027245867438302988 17934208685851769237 10609975335581600586 3822419373751664516 9710988080281861453 14839882154643284269 17394253689705576800 2074647921197183480 14021012861943755985 12911883029359934633 4487580814503414823 2190210782454405291 4770953124348579589 15089760569025784844 6056742451492059679 14790634568144293634 4070660083725176734 3411298771670395994 9185366719324441139 664617932256393062 6709574664738844171 8412276014142258287 2106450202830209626 2748429552722688765 14099234133680544368 1683350554496104318 2370149183039081804 10437106482121068245 344394389315093156 16883596492403924777 1691980499012697519 17027970199545396589 9102888354294002454 5718225069237167645 14181574426111923528 7970388448418234940 2916850861285309956 3653341094239056167 1687000019031350327 17027266231239732035 16571335656193413359 7197855888135448252 8302904363776656144 6808904098925330035 18333127278573890020 1289572694853269006 9259257535760471914 9351067632214425660 1864455548953798358 12862243302357391578 6678607107691116596 17039323077998249150 12212181419849577749 5152368138057961083 11933100502361016399 4001150537346189620 4889012384547567186 5119662554750473922 14652391193943136794 1884410610950983224 8480460808479640906 17687223085867334506 13612423900932940320 5510052929299999174 1666556514968499184 7278298478308584301 652992339848693976 4584399663193014966 15331930305904833013 16930083893263531804 5303418310091129985 15874603439148694724 473824245804677421 10617306356525172010 15534157759166409575 3750623243785954935 8792825828883430906 8031208692839627434 8634498522977910779 14334232250632838374 673160802897225069 1097292146017695132 16665521040444969476 9497224509045872870 4552721910311630937 15257663179859861361 7027232455681132723 17226068191179823594 10566561563714294897 17020388197251357014 6855038435867952510 14742115440620854094 14667527619437908752 14238000441237859754 7531738201143380677 9620588821601343878 16428806716495996819 4339834937011510511 13057874338360780867 146815206643464859 4960826471864755763 9826701712009690156 3109319959371933256 4498542562476520740 5914682120311851737 9714093048639147771 3098805401820412668 2451483953323378077 8840122426975453015 5960836219984508705 7475309254756256402 12829930657537772027 9764764767076196549 1938113261348082387 14814446573903449297 8468439407489801094 116520828013382001 86596406604847487 8546734109373480071 828734837039007227 89787183528407920 16019138730497340979 7339507583429024194 12213592226713157014 15973678580243806854 5103803258386209530 11204359113239187881 1030704590649786814 8341285528390613722 17166333981793643095 7181885722236260512 15752867159675800000 5234149296641286292 5399506535650029334 1840070855616192920 17074757690034936596 1335651125205360555 445183395728347806 12424339586509556257 838490715720329845 10109195605643783227 15704800651733634404 18246777219553911039 16462766438857525002 12812909961311178471 8331310105175057937 3167946038591950218 6372490650600662417 11190081505934441012 16321026712346323419 14187138088997491559 9328576838651027423 14047414254284277590 1485513930599858704 618310000323967834 6078287660563283914 17652184171687440809 11821280087624630252 3953648690399983934 6003694927042961720 6638531701386532456 3459499703559167218 2568256631906104076 521844454975400761 3734757860437557286 6380350688857063097 12457014615137986635 13398093824868268279 13166391919558765976 2933886907488449357 17983791242271448770 5448351540848226402 10127507170632399897 14067697481336263229 4661928110100384706 5070928876156074660 5015478213999898032 5654321004296242297 6892202243008182741 17523618219478660739 1155055949186656470 1605574747783861483 16115679833803712150 11491705360400494010 15140419611020070279 11295845234267632614 6051570428021715743 8874719133241500832 7388109168768824546 10310351668850478624 8800411111760767866 17890884401152646041 325735002173023052 17312114974555678880 2314478049196657216 16080427717912789295 8280683574810753342 2110359154068336808 5367554288492526043 10984488808506173011 18355541810752711300 16066173668902895104 14761508312135491709 15624483480494689720 10327345487902252090 15093901240896383194 2020186072826319553 17430371302782303104 13708590567147540281 35
-next_genome_id: 7900
-next_species_id: 156
+rng: 8188209738242858038 4261635791617113677 13124576466668199406 10285405119368999820 10435835436150213441 15599564512067618200 919410121872063599 16952274149651806499 716649293265497518 1625533137572184748 13214131372887368622 3304816108829051657 14687309066655890085 15950033296748932060 7580622183479676922 9373087117220653883 5312308265876873347 13980697963175175682 14465462438975457294 14326087841593023698 6298417654573390059 353927119336385755 13838257972688408052 576583076670390312 15030986763017351781 11248370284191561347 15259863160784846260 16999161626493926916 15727324698770380958 9064666488650477697 11178637631824413502 6634391940780753567 10558181613034645895 1471131036377095742 433090021949808126 9764963273684529952 13813519642417984882 18028871754857614350 3190835378402867186 2158856016197698114 6482825307136134349 18105820606949903068 12246581448302728720 12823151679370932901 3572499750177633785 12607624477611984233 13563298446524579658 1511182964879176593 12448538059039850176 10245878901008513263 13319286182521912628 189493423924225310 8906023846352820261 2357322104646054470 8729163025022484420 4728239651497025732 8701593714153713462 16496396440760880720 10941724933442936730 14111200546519342863 767569030812459271 768756869276466358 11324276334628509916 4362650968042734599 10475893739250098440 6484938303645310837 626566492137406086 17186213748351227883 15898522755539764286 11538643940218472584 15947979324382313985 11836760456827230179 4549194385648689781 2696839747803233629 4414799340571023016 5803669519371967111 11450597522405586770 1205904761378433605 15589237725217561875 12080462835974349701 2244924228316015762 18180726936409200151 2546953477304669058 5428596798248210509 5284470038492297617 4476956070093598733 1140549245766847784 9826457900086083677 14131149029036427087 3095381756441511393 4264105112832905615 3059704484395343283 7365872838196011923 14897631800253523815 6534752103086901 2054053576879755566 7147367724274652318 8329212575567070025 14175136520175639743 14120491462342798668 4600920902292634859 5057948011041888944 16994415311212258136 2240543595595987026 15240641111026714501 18088409751364843514 4311519856493674431 17855642948992904404 14462215328135632204 13015432235746645223 16436218313160824740 8815970655277816589 3516174571843327048 15237958868619543134 18078246770899429853 12012103075051901695 2054452375292610316 16589361594375853260 5858942316347401526 17857334073282639591 13284576636758672728 8781820459598764555 1611971469553918291 15245367523943074908 8140882360139838371 11353804834314506329 6523891953266850702 14773330343696581871 10691162478672243022 12123912211685376795 15280065050407530161 14594453707061212900 15833053851836417144 9983284262826793635 15678549341495393419 12495671108772394780 4701796688629156928 13716302514588052369 6301024581434131824 7228350180778235079 3681119849818880165 11545983240395433123 3657103127494298487 12178322441570718324 3219702625973166174 18115284500013104318 10897764312716484001 5009637059153341956 4068587001695423356 5541664637578994283 16860219425044037886 11028745252869258258 53141388460900059 15221758359850014546 8300163815740429027 3616114160761063787 174826112421303216 8423096379898161448 12045511387258662756 16707703068240215497 18158814257179310693 10790007230590046087 9573123986160184468 9689918786967755144 7496853966398047998 17526287888288403842 13981881893795252637 4314434544873321739 892336737797516814 11650578980086347114 17955225486648744975 5001476950247739694 11853276086409080285 12917144989720927327 17177834145574929592 15084288717767509792 1840717796019291111 11258838164301358341 3569535670688404060 15027099639386611737 6423293812625824995 9802784578651616303 9210011146358970995 6757081738989455951 6767254450618596007 6494461701952351974 16345769566334713891 3871439570907648922 5419986148220487105 5327980382538145364 10410351821533505102 2065053922719339933 10270655614366348107 17315994225397748439 12673200066469711330 643496463099667796 14161822266476977500 4357648204003681650 13875228281379261918 16845552665818371910 13142646113199044411 8331035255087773203 2903697815527347856 18097989831836080189 15685150266670457555 3695245653760060057 3048155172051347483 2841385209850132062 15900712879126388764 6553276784921260260 17722432026104987650 6334910328753459366 4883616167434986202 10941861631753415733 8888002204814397345 14885754218733406437 17372273611821145999 4724261136491532146 8218692410760824326 1932452006685909524 13364235388734650779 18232434292355165400 8438416863764962800 12913852804603838254 10470252904006938516 13116522087771147862 17000075955826403777 8222467000641940023 2656023502486254464 1979238373143389702 3895605745864014979 7951221864366895375 1552989425182080362 2671850149904043632 7948055031832354726 11215581078153117459 10055473061093864965 1174508431712362281 5161140790795655549 11017238840409176087 947955853040313771 8554649069859511382 623812980623590645 3358441900180295852 18002189562947958199 5764567523561472219 268599421810120333 6259260018130168811 5920342029154119440 1123338362781128006 13991487272201958607 13471421218948729663 3229840964881043879 12169562080866478833 11586678607843094001 7870228889801665101 3003622112639032256 1416961856706816534 6042446778251777337 2062368465096690148 11336729564641620730 11937459709373473788 5380375424918190466 10502093022009596992 11043730185403045053 16748359822304687584 9086839498428841523 8702909024354988514 4264811423014873802 8925471062658805676 8001353391777632655 18358778189102604054 8752179067941132828 12274887888304127458 4819220855249697156 6465018485991973569 5652281284886078110 10689898017840099188 863006010775274507 16840725875784542582 6928623570727947535 17447278836837371561 10461824170100669099 13620469823143812106 12748946707132158023 10198558815304260388 17947601579262785700 7127703774728398888 7710028328048785449 11718224774044626688 4952769860190336373 12205807690536152118 17771856544826154131 14313631253985682864 9412590477435782301 3029202070290802922 4273333450344717301 12919739692696213246 2702219077920086667 6446934002140042855 5326703378097229886 10393786026804102470 8222634871036233330 2799064609310763780 13370636551560449365 7211152899542671394 3439221823647609495 3185287255185791353 5890333348947895799 4798169592158109707 11044344404256002841 4107258408078559088 32
+next_genome_id: 10000
+next_species_id: 208
 threshold: 6
 innovations:
-  next_node: 14
-  next_innovation: 30
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 9, 20], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 13, 28], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [4, 12, 26], [9, 5, 21], [10, 8, 23], [11, 7, 25], [12, 5, 27], [13, 8, 29]]
-  splits: [[0, 7, 11], [1, 5, 9], [2, 8, 13], [4, 5, 12], [4, 8, 10]]
+  next_node: 15
+  next_innovation: 32
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [0, 14, 30], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 9, 20], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 13, 28], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [4, 12, 26], [9, 5, 21], [10, 8, 23], [11, 7, 25], [12, 5, 27], [13, 8, 29], [14, 6, 31]]
+  splits: [[0, 6, 14], [0, 7, 11], [1, 5, 9], [2, 8, 13], [4, 5, 12], [4, 8, 10]]
 genomes:
-  - id: 7800
+  - id: 9900
     inputs: 5
     outputs: 4
     nodes:
@@ -66,2855 +66,33 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7801
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4230546115543428, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5567966011096128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8829753637384783, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9640837963927416, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8469631879184358, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.029931071702297196, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49869758905835515, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1739518364396095, enabled: true}
-  - id: 7802
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9918999238491482, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05865729632979222, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4931464165043481, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.5523101978578686, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9762571839531538, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.03510799258867575, enabled: true}
-  - id: 7803
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.170628899075577, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30367987959016607, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7459961612072037, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9014180455666563, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0455184711948633, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9008963388609914, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1316488955061759, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5420319381618285, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7804
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.996534358872895, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.36080987106342727, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7040573483961061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.000643939102384028, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9592032191380011, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.84799154010347, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6304474577344634, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.39079055919155103, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5048404453066196, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.06973837733465826, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5711955266438475, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0432739881357031, enabled: true}
-  - id: 7805
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.351053197664579, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.256552203994955, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2766001715028903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.937352128433123, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.398898038517415, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.44360534920772365, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1915261260243062, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7806
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2995679908103157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2814842727750052, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5769019593305256, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09193236252499604, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2131703922641766, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5048404453066196, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.67776793920385, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.06973837733465826, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3076897350919513, enabled: true}
-  - id: 7807
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8878460750208297, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.15801900295393623, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5418657030770796, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.5618274517209283, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.26510012625371926, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6913030492169162, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0811747877066897, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.266915375425841, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.02119123904653808, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.6019393980352454, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1706592710751378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5382313355538835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.04448364255978669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1161305541962017, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.09263167991358, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.12031809629059198, enabled: true}
-  - id: 7808
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.24123333376808687, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8130795447225163, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18109470310651823, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.10224394172728, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5465933448107432, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3813509944193157, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0404440557404997, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5167360704661328, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.06973837733465826, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0841676033113619, enabled: true}
-  - id: 7809
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6544500765824806, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2183478616171566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4252318569282928, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9702741320401045, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.007140404676961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.8690832228074377, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.3419373150760892, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3194262954739457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5934049767352814, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5748815180431491, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.150577973827921, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7810
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.224549187272597, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.4339061483595517, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6189485601542692, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9673669670063547, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4252318569282928, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9873722354135606, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9941699390273937, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6260839850784484, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8886777553237644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4927830810455855, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.057561391862264, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.05090072076120116, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6663033825789149, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5748815180431491, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9207660329940746, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7811
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.589745107439088, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.22647780639691983, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5547348894359305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5542157967676395, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9273949800096328, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.10334470402747647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09193236252499604, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.717623438718429, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.283231799637794, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6193657565766499, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5675959034108718, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6560439506473799, enabled: true}
-  - id: 7812
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.304665938935049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5033503755691744, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6502805006050765, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.17852322048052122, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4893508820326935, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2106708320354369, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.10334470402747647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.06049321032058025, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7756251587412943, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5675959034108718, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2144080257925387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6183728365283601, enabled: true}
-  - id: 7813
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3552057344037003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8254642168787942, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.733545793708, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.552519011573376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08557016639468407, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.2556488420547817, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.5583698264673012, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.9159198004534148, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4338617902416477, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5144861335894977, enabled: true}
-  - id: 7814
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.024413736277772, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.11518389117783617, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3303515525653182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0161628365458653, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.749105788222956, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.476739193881588, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2310595536883062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6462791027960284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7815
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9658647598902625, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.22446417981262717, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9774157469202189, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.256053626174718, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8197809653152326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8270078710909168, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09193236252499604, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 2.0094474798561377, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.38847066836318955, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7638776673343045, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.34550827818615104, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1739518364396095, enabled: true}
-  - id: 7816
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.39015691814851505, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.239275703687227, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7018858739679849, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8327378226276183, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7378158903137688, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07609787690187744, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5047452116701612, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7817
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4230546115543428, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7040573483961061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5840168494766633, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9640837963927416, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4839383356098728, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5973761196229901, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6591272005511046, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5711955266438475, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1739518364396095, enabled: true}
-  - id: 7818
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2061246103338186, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4569612735638844, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8130795447225163, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09840088255787777, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.195268937877962, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.699278983327928, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6554319243969959, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17762103875739976, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.6153000427677306, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5382313355538835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3233916244577237, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5934049767352814, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5662260639798257, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.670954633719526, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0841676033113619, enabled: true}
-  - id: 7819
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.304665938935049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6576571611418288, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.069749942255167, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.643447786716347, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.22030503040571392, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3813509944193157, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4257413881000888, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7756251587412943, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7821150238194533, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.193758060834304, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5662260639798257, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.536622522488757, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0841676033113619, enabled: true}
-  - id: 7820
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.6371880829536365, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.5009005851609776, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7040573483961061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3267712427982554, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.509306075320836, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35049779585599844, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6397069521574519, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1430050170131922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6908663976646964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.5211115813042042, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7541741579044734, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0513071667830887, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.051913754029459414, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.9159198004534148, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0411813542545088, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5144861335894977, enabled: true}
-  - id: 7821
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.996534358872895, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.18502980513475198, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9757477930231945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4143495760184066, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1400751866936005, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4839383356098728, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8858099703388743, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0992269438991702, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.4970196079958598, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0513071667830887, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.762489614146368, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7822
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8549622706903048, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7120118827569277, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.0808871794404421, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2972990427727726, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4000051443809928, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.016772311975393264, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6726855132348428, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3422515460849276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7823
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2939551771895339, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4755757234247042, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4398106561506486, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7824
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5341648687263483, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8726948328092092, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7231590233817474, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.359236110754198, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3612076855380507, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.280580944713282, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.34909490719051406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8270078710909168, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2799244792447413, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1703350400004768, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8344435770754212, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.17995284277532558, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8736297405558052, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18372324914414118, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5559507153959202, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7825
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2897888529566397, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2478372237458797, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.789066390115406, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8553191786244755, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8763804703817522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9087971653297269, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.04070215571863561, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.98503993892206, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.835736765140777, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.08960587795803021, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9994214093135982, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7826
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8987333909100808, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.22491664359433294, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.963669456874259, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.9159198004534148, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.123623800237195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3076897350919513, enabled: true}
-  - id: 7827
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.771396958221326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8895040992649722, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9802494418427852, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9911475701357613, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7450175988837613, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3194262954739457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8360625894556962, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2057149588759542, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.150577973827921, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7828
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.06192141660688377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0663554140545344, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8469631879184358, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9941699390273937, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9135888602457722, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5934049767352814, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.927055436252327, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.150577973827921, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7829
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5547348894359305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5542157967676395, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9273949800096328, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09193236252499604, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8344435770754212, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18372324914414118, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4549098524724222, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1563322094534922, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7830
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35177016715820897, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.11998668082456232, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1451126182043534, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9172003891506406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8879059769478874, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6554319243969959, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22675371540141986, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5272998265161735, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.8858148201494997, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.052763899835321, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5382313355538835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.04448364255978669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2668173326405219, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9677867452993678, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7736476386723106, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0572005320965427, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1721419396247117, enabled: true}
-  - id: 7831
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.550987345925746, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.17359483827860941, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.744131238396654, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2502401263054832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.19473874207703, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7578060524960362, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.44305355887652365, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9207660329940746, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7173345350322411, enabled: true}
-  - id: 7832
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4831503727279879, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.021654084811424, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7672648725237883, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.046989438487188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.32930107906909867, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.611661484488013, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.9159198004534148, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5607199085909838, enabled: true}
-  - id: 7833
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3552057344037003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.44645119974693664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5567966011096128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.709164294940977, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8469631879184358, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3529534213879287, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0638134044087802, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9320137236628206, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4132137387625347, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2580557767455225, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.669928794506094, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6288827564867095, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.486416139087407, enabled: true}
-  - id: 7834
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.287476359436771, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7018858739679849, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.599226959062313, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.20054871100185512, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.269383720544842, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5720947355429704, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.8120620462946846, enabled: true}
-  - id: 7835
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.218016544306688, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2766001715028903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4998946765159445, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.839053069240281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.08960587795803021, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.4382614083292158, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7836
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.619464291518137, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3283356428975249, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5749592189306189, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5796206319883406, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0581321245802442, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9618848494006913, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8420795615877233, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.3290736564206096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7378380075042406, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1739518364396095, enabled: true}
-  - id: 7837
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.49734142298529316, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6942372617579187, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2556604646531317, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7171528159141782, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.7834478559575349, enabled: true}
-  - id: 7838
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4675418415486038, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3115262541082888, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.6945694092796577, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.652215150773041, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8533439975028512, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.18115740315986706, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.551093733104354, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2450845257241154, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.42659288964174963, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6929762787780753, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7839
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9658647598902625, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.11998668082456232, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1451126182043534, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.2824999981368217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9172003891506406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6913030492169162, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6554319243969959, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22675371540141986, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.869929160808286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.9964933724372225, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.5203777176965771, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.21266702293511086, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.04448364255978669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2668173326405219, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.283248113814048, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5361342571156135, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1721419396247117, enabled: true}
-  - id: 7840
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.14672395979132052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26990700241128496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7726484066267574, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1612729474802808, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8636494795030625, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8696206889506438, enabled: true}
-  - id: 7841
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6291043780638563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4888293896049748, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.024413736277772, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9172003891506406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7394504597266414, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6913030492169162, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0161628365458653, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4672844914110742, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.9460063146714925, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0102942284201293, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.04448364255978669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1721419396247117, enabled: true}
-  - id: 7842
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.498851248577449, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5033503755691744, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1727689768824832, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5414644680567846, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.870724596596256, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5068913750140656, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.6470412410422681, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7032795245300341, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.06049321032058025, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6005405015499443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.283231799637794, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7246852998605109, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5675959034108718, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6560439506473799, enabled: true}
-  - id: 7843
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6711898460901051, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8942898190835618, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0231018258501332, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.602895337752801, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3297646694059586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6921925017852438, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3300128806265106, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.285145106200182, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7038073933258042, enabled: true}
-  - id: 7844
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8618510756241164, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1116168387926555, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9308008015378921, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7824839391410632, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6531136445465451, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4168861781486629, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4257413881000888, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.151261910918274, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7756251587412943, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3049732151174966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5923604890886329, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7845
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9658647598902625, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4094980575788143, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.359236110754198, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3612076855380507, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2726840631432994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8197809653152326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.6746203658969327, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.658750282607391, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.0024272784114243162, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5048404453066196, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.25267952516953907, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2410555341883577, enabled: true}
-  - id: 7846
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4872815907150332, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4437743721618878, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7495488210330936, enabled: true}
-  - id: 7847
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.788204726008207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09263781058577114, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9497630345242292, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.24247977273182397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.004042225206232028, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6260839850784484, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.292345813543518, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2982590267243553, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.44305355887652365, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7173345350322411, enabled: true}
-  - id: 7848
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.996534358872895, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.22291569581511284, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.359236110754198, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7889699503076044, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0103125699428637, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8197809653152326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.36144997959619096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.5211115813042042, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.35869392495612673, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.5890601825800428, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3577080197104767, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6591272005511046, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5559507153959202, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5711955266438475, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04487339299216833, enabled: true}
-  - id: 7849
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7191467754861913, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3378238169182655, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08557016639468407, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.506238268401648, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.8843898120958968, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2570514364928238, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5144861335894977, enabled: true}
-  - id: 7850
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9658647598902625, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.11998668082456232, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4610680833540772, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6034702796781045, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9172003891506406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9246819467919623, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4998946765159445, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.869929160808286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1706592710751378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.004225223105616016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2668173326405219, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5443071939166529, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1086132790846803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1721419396247117, enabled: true}
-  - id: 7851
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.10533110630034281, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7040573483961061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5840168494766633, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.18633559791560228, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2225016629576904, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1430050170131922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.0968912792803549, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.098733731091403, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9416425250120929, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.127315743594051, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.6907285497010145, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6560439506473799, enabled: true}
-  - id: 7852
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7699416593115571, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.13252956904000723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09666377666813819, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5694016638998691, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9273949800096328, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.160482860459722, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.06649689219020266, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07609787690187744, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.283393965164107, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7902063554068354, enabled: true}
-  - id: 7853
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9210930391792049, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7912280407097477, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6576085170786516, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2790485036967236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7854
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0888295613586196, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2740086586959707, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.947152551974377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.2549376683969116, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7855
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8895139388018467, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5547348894359305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.651791076951387, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5012269431247456, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5840431492981578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2106708320354369, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6630039889805204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7512429737968174, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8344435770754212, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.18559061816581157, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4549098524724222, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7856
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.37814150872320157, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5837059209546835, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1530289213045537, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5961499221364233, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.43687238440195897, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4424425150923186, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6432635945193936, enabled: true}
-  - id: 7857
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.7897237435692253, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.09585289470297162, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9918999238491482, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8595073410677444, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.37035594815502654, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5186988860577226, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2803419794228772, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.782068062642271, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7858
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.228365646697767, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.9803417961103693, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1192309427049335, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.15343616663949422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4548396312619731, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8021096188108445, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3577073933512889, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5315685144862528, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5934049767352814, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0841676033113619, enabled: true}
-  - id: 7859
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9658647598902625, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1451126182043534, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.164742885281547, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9172003891506406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6913030492169162, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0965723857116343, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.869929160808286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.8858148201494997, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.16063906054420168, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9677867452993678, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2586065803080305, enabled: true}
-  - id: 7860
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6502805006050765, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.870724596596256, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.06049321032058025, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9256251809416953, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.283231799637794, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9314659857698648, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.6468318220317855, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2129911423084232, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.7834478559575349, enabled: true}
-  - id: 7861
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.15864573511198699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.15179209303781574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.36197914528154684, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.09517124894257512, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.7834478559575349, enabled: true}
-  - id: 7862
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0242139529989176, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8464214520665427, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13387040061524477, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9640837963927416, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8469631879184358, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.216328434319597, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8665686119286556, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.41339785529095, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13425097691667087, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.17801255568675217, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.45026599602104467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.34508370942156263, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1739518364396095, enabled: true}
-  - id: 7863
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9918999238491482, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1034539646651418, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3234031913858217, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.284701148505665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7864
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.072593162614056, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6189485601542692, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9330792147301095, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5604575967440888, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8220144861206186, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3126413458965128, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.191454256449286, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.292345813543518, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.17126424543150093, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.22504534997387382, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2956017391522102, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3920945323980227, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2520374055428847, enabled: true}
-  - id: 7865
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.996534358872895, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5840168494766633, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5803944867145914, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5837059209546835, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5304732346998202, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8447541524189495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.5211115813042042, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6591272005511046, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5711955266438475, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5000389027143608, enabled: true}
-  - id: 7866
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.230518291806313, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8802716681238922, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6161549826456797, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9351908889250073, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2799244792447413, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.0553345959656313, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3348167419575856, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7867
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4258792625967711, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9481473332237687, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5837059209546835, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2891838600636514, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8062504613512775, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.7834478559575349, enabled: true}
-  - id: 7868
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.06973837733465826, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3076897350919513, enabled: true}
-  - id: 7869
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3756809086153983, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.23143258897267516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.268179541354109, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.08817851724469561, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3446751411440544, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8815606083428931, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4642536175934837, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4216807468075614, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8341231743605284, enabled: true}
-  - id: 7870
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.996534358872895, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.36080987106342727, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7040573483961061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5840168494766633, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.378256706548694, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4839383356098728, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9854309586216901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1138483625419921, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.5211115813042042, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9716927888724922, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1067271510234986, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6591272005511046, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.6907285497010145, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6717348051540295, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4344929139487551, enabled: true}
-  - id: 7871
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7770295300421675, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6183183937710075, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.498494520941185, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13387040061524477, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4836628439943946, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.530803810857053, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5142972109754138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7780659036399528, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6735601811206229, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5475315494784329, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.842809739297762, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6020564760629605, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8989392400181024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.1443056476520514, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.12031809629059198, enabled: true}
-  - id: 7872
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.279853228680798, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.27101089404521406, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.1120183180444894, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6928194528463006, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2147492598041532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8384435299674358, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.155372195262798, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4271803042599668, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.11608729043270061, enabled: true}
-  - id: 7873
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5411725130724039, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.024413736277772, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.1527704466134177, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0573167049518533, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9619691782719615, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.083758826483695, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.0038161091922224444, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6394643593360732, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5181059602039557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7874
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2124655165986495, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5567966011096128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6565769792143419, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7174887290348866, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0785277155461876, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3303515525653182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0502777646246495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2256249897653826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.910826458114227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1791553991446908, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.24041613124723504, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1739518364396095, enabled: true}
-  - id: 7875
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5911071412578381, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5547348894359305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13387040061524477, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5542157967676395, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.104774580665865, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.216328434319597, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10741405063398674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09193236252499604, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5475315494784329, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2888327518891055, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.31950249563072186, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.12031809629059198, enabled: true}
-  - id: 7876
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2966663564479495, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.05581525908405878, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5567966011096128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8553191786244755, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.21986821275828317, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.5116644221447753, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4518537738685686, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.76908229970181, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.34508370942156263, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7877
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6435055869685052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.680228252801967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.09693812959958659, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5033822168707616, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7878
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8446660322925261, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.932685811713744, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5567966011096128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.686393109376425, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.1104985386200745, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.27404848503206475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.460410507658147, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7570059426077129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7047542641329776, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.292345813543518, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.1855662244948853, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.34508370942156263, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.20431472926984307, enabled: true}
-  - id: 7879
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4230546115543428, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5567966011096128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9640837963927416, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4839383356098728, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1430050170131922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6149692294650029, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5044517427736652, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.5713855823852798, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.14925571457630843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5925167620920572, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.6907285497010145, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.34508370942156263, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04487339299216833, enabled: true}
-  - id: 7880
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3552057344037003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.16622832208349736, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0754865952211436, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08557016639468407, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.3220807883720163, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3053316600802487, enabled: true}
-  - id: 7881
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.304665938935049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2621024352163866, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4257413881000888, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
       - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7756251587412943, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7996829325219588, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.35872865951298494, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
-  - id: 7882
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6939478171912307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.59274528905747, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.709819631862877, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.678288131829969, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2600349416903625, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4307269116691634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5172090780896135, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7883
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.075543812368451, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8254977286727256, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3638578815156888, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1420345345154228, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.847052373950128, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2106708320354369, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.691599334111897, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.07183968588964684, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2310595536883062, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
       - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.0658175321880288, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7884
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 9901
     inputs: 5
     outputs: 4
     nodes:
@@ -2922,67 +100,1019 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.868441347839351, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.312726178678373, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6945535115660404, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7995533640636593, enabled: true}
+  - id: 9902
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1355511727326984, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.21198827431706202, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0392246684050068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8251844679829912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4629854835507843, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0792179067765963, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9903
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8640466748612556, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.33167715699995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0123939063484717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8309658504467383, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.1459308003274553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6309073159490144, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9752408261786957, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.7201816121736195, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9904
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5112273553735972, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2974634383949837, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16718552206999449, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.004169625960291, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7090297402351409, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3812920777868931, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.43374832415301356, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4456677216971596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9905
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19926729566130583, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.1538042100433974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6118204800050546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7996263830084949, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6691200243426774, enabled: true}
+  - id: 9906
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.38516839716120566, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.373507969289085, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6455120120756608, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.6961719223998264, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.09586369921862548, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7747844619673856, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6297846727963146, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.8157960577960399, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.3014903820338883, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2978492401636252, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.381525826215852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9642504623594759, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1042703184668528, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7809612386300621, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.029316348784953, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2347062286349693, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5190552593473704, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8709647684254267, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.27835493751268037, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3703342820732545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7529948283352264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4142173462043885, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3344288282200305, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6609607684518933, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5346703534452496, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4459121693278707, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8011645227423518, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3366083805276765, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7809612386300621, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0021798790789966, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.9415482142929754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.04007531592319005, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9910
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.409496802558388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6351089521981621, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.4104679932264874, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.5252067171642856, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.440849265887462, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.04007531592319005, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15616563149432283, enabled: true}
+  - id: 9911
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5207319069051977, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.0827035420202844, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.47015006666141734, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.45014540886321663, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9912
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.751759915396576, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.577150088861534, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0505724020466838, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8166195023750289, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9913
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9722739255030171, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.968443320848597, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.8789317154239082, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.07335720682595748, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9914
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8192860655201989, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.04007531592319005, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.860172898047814, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5018964080601367, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.1824578386952904, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.556864726724097, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2706318806629646, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8281176644810303, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.9964488687766004, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.5763443803335537, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6326957581752934, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.419777236002333, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.27268789897905643, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3791597312697117, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9916
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 4.546697143508061, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11713137162309478, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8702331847409152, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.98338802339335, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.13946743767848083, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6850153686547547, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.011371619387197, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6118204800050546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5137842194138544, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.5778412948359715, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3466229324833379, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.9916571752610146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6676112457832859, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2076724892328023, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.481074142153967, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1909424732850629, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4119310184856022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.04435120782662927, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.104294165852977, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.07038751579764385, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7063511266426494, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.9178998976226356, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.981277411663536, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9452782824770914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1836444627360594, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3708844018469777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4710134862242825, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.3006133068804476, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8734534650953732, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1739394469708622, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5446204360352171, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.11637510240700921, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.9101250096612292, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1909424732850629, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8892012018289668, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.19411998673658415, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.3065452772989317, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8805857054030173, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.05803317163161559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.04479243269488875, enabled: true}
+  - id: 9921
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7842835309768712, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0613047600111765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3933238067366859, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.40078793625652814, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.628818205956623, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7194125585909545, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8429469960380443, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.780459108296825, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4546799972085212, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6609607684518933, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5346703534452496, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8818717022811011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.32100768690435433, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5412257682116888, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6852869867897144, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.746766985719888, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.17626103395998274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9273949800096328, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.137921303511179, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0615054772775188, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7885
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.56774754108984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0793298050067115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9452782824770914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4529862981742934, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.23026298191380856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9924
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3432949938764014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.11998668082456232, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1451126182043534, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9172003891506406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5068786266305433, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6554319243969959, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22675371540141986, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.869929160808286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.8858148201494997, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9856063983218448, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8212319044786149, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.04448364255978669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.172446137551755, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9677867452993678, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2779206742280167, enabled: true}
-  - id: 7886
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.009760975906037084, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4731855490382586, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.492961481160583, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3726050871626783, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8337645915317585, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.409496802558388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4145949019204442, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1909424732850629, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.0344361897786802, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4116815489858063, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4119310184856022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.6466027802949994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.26584573969967, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15616563149432283, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38357639610383387, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3794758032560104, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9653013029764901, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.5726335837555374, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5049122062305256, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.48597804508025, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.14424604131096608, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.3760775939355012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.008662260818106, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.8880840121075484, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.2026612398860768, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.22719820084258652, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3021910104689633, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8663936208481773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1859567339268553, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5275825649512413, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4785233731790841, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.6098649065656856, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.00027810568579961226, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.490293349604463, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1961326738869458, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9928
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.598139733085238, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7880931969066391, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.484551343206313, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4259595332069694, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.5547629864957977, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9988790538054313, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8805857054030173, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5346703534452496, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2264584407388033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8077015870229444, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3823745651835146, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5817108472489418, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7869331114273665, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3874679456484278, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.9964595578376132, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5854557131693494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.504585868815268, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7349319218668393, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.936063527081761, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8671877150254075, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1678777652758026, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.31318152245799347, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2370535014197084, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.180476633524043, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8702331847409152, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.3580098491591825, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.16276634954205538, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.533286202596085, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.330974934866272, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.26584573969967, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5105783865383289, enabled: true}
+  - id: 9931
     inputs: 5
     outputs: 4
     nodes:
@@ -2990,522 +1120,2438 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4742508417251632, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.18856013399318428, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2734965750453757, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9192428138707918, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.11182839420821222, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18673445939734667, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5565047423595305, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.40771327512684696, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 9932
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.23943468233682852, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.1459308003274553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9716261337452695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.9669788762301192, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.7919640383906064, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.24117547350285953, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5384510501708875, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6765162168914836, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.2800302758969853, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.911165715113487, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7011153938895685, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5645115504452398, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.28042398350771003, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9076027073410948, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7680197688450894, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8625410991268815, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.408491280032664, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.195005151243663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658508825034084, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0309096734757666, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4418218762891928, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6772824145748244, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9587061361788223, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6945535115660404, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4118943962019828, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6212091901402375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5013922386078473, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9179488785299039, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3145159832407204, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9345735758536209, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.70337505205654, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4113412042020077, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658508825034084, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.804850632598213, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.8741477742176968, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7370003811500745, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4849650840542508, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6123514215767905, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.118203275794798, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.21829516073981736, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.286947044965716, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4119310184856022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7888046755120869, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.32832020102863213, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1899685108606852, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8805857054030173, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8269334696870756, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5705861460328822, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0613047600111765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8867522861487709, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8727084015432777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.0802895193108917, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.25780527577693074, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5277069199227171, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1706214762711904, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5346703534452496, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.7871125089231903, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592086659605021, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8222663172243467, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3527296525855756, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1430434392773584, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1061834398426127, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5177927323878198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7318880327066264, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8916653147067249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.688098693244617, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.07509232738981719, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1447401032545277, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2476704387786663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.1951598614539067, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.2782538981758367, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4276810104089845, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.18820318559292562, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.1831712142855912, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5869482020685814, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6599173974517591, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.120747449430033, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2361816987286676, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8251844679829912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5405968481654437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.07828992174470628, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3029559595201734, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5292085562906697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6380831565946903, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7912087651891698, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.28095544057344973, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9387559055627048, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.1862842080494422, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8868527352383566, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.0943921684562701, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7656404234702516, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6149202546235681, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3117412231399497, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5863368897451418, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0123939063484717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7823561408775632, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9762511638599998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6256058555908113, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.3017261327829543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.7364901076287578, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0113054128581522, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2889375659016956, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6175066865335572, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4355278238939786, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.654816727709763, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6309073159490144, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.1557884761889397, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.7614916114789803, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6661788790098717, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.743530780680534, enabled: true}
+  - id: 9946
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.490490651562191, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9762511638599998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8257402718892701, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2491852172301789, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.970495731489343, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.8591353425526203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.343320488519572, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.872511611277898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.1806879598450175, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.369658234408014, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3070081106691438, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.101727124917399, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0131105419457345, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6715025929250976, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0613047600111765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7248854527489407, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1481589786980098, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4248535564424318, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.3493551992353847, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6609607684518933, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5156215636242083, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7631814293499883, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2861635667819256, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.7864108044061442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.04338305811407964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1859567339268553, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.000196273768799049, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7063997218839901, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3708844018469777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.05118544887740086, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1739394469708622, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5140545227599491, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.10177405864771, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1565138902590077, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0709304658616658, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.008662260818106, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4749166609361637, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.040015334387513146, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1599728856489755, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1134587524901183, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.8637653198322948, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.22044764867243, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658508825034084, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.07582109860669944, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.49281670796317456, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1749004583379776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.36754505183762043, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.6146712897258135, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5892563074385522, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0813661870657985, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5075307903143023, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6367497504685788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.139153480218034, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.023100260952979346, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.024438598785992, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7860692728943124, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0100637882396173, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6274407540537466, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.48752477683714823, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.48597804508025, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4640165371804372, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.827168484349263, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5907756975263456, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4749166609361637, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.25960627831316985, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.977558353176302, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.997051885682924, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1005277049562214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.409496802558388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.08606840064994, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8702331847409152, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4351529432863792, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6081409087936982, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.29240026317212586, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.32349668486246, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15616563149432283, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1320479615864978, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3128165272056505, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0478707409919168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3800375607515195, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5547348894359305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.879645269061566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5542157967676395, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1039220706218642, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2238161389278153, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2990755181273177, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.2805138950008237, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.348007163770358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.872511611277898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6543330350234311, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6756690767408385, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5224627799904995, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.284207468175022, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.21459318882721312, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5735882385537138, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.1459308003274553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5278053714712254, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.8171478317651384, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5075307903143023, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.897951997690953, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.536153045597543, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1408365098444195, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.211472371406772, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.2072967029647588, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6339603982345878, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9832092015523657, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9762511638599998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8772626030528209, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.872511611277898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0192295225168655, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.1019622894618555, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.3017261327829543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6261927010777959, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sine}
+      - {id: 14, kind: hidden, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.569096783442574, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.432002472443394, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: false}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9587061361788223, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.5436816972025369, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.31562922716399594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.16276634954205538, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6149202546235681, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5396281176491403, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.42285755031644645, enabled: true}
+      - {innovation: 30, source: 0, target: 14, weight: 1, enabled: true}
+      - {innovation: 31, source: 14, target: 6, weight: -1.2891210627761944, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.11550506194392599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.83103735298848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3147158961978056, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.629562121978785, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7532872016403882, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4859367036058857, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.23284387300163678, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7586227375485911, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.441335106405435, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.101148791883112, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 3.3705330615381865, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6309073159490144, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.3410079955791527, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5175968897947589, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.1012188860904103, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5558836972874039, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40709744402440634, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7209219843408963, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7015570874240513, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8191487867116463, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5902692488413945, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1763155789118385, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5606860294549558, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.857278309100654, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2634691959474202, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5363143999286706, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9965
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0123939063484717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.006110988490557384, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9009041371015691, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.563491265409136, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5865737690689068, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.574356859891287, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.098017550180254, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8117097354026608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6609607684518933, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4287932607528964, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5465727445903867, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.05671244507174816, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.52526693885909, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5672190210718583, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41848464604264524, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5858978766529415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.02744448973016, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.323767085504352, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3344288282200305, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.25935226638322456, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6691200243426774, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+      - {id: 10, kind: hidden, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5000164518033055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7586227375485911, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.0794347362856844, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.171157196865704, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6945535115660404, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.619653032894984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.01522968644784, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.08647242196281049, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8257402718892701, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20999130822222944, enabled: false}
+      - {innovation: 22, source: 4, target: 10, weight: 1, enabled: true}
+      - {innovation: 23, source: 10, target: 8, weight: 0.20999130822222944, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.9472132271337923, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.08542711696588279, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41848464604264524, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2501045354819555, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4077036817688131, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.983898003147846, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0123939063484717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.0732040577068318, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0890243390942012, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.1459308003274553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.552901275717292, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.47394932660663835, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.23091128817252268, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5799946414750676, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0739448210024936, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.409496802558388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.1459308003274553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3517705527872363, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5854557131693494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7839764762898159, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4818536476244804, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.26584573969967, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15616563149432283, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6088474983624725, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.40979182553321936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0689897396137527, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.572031229004365, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.521972737041818, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.0609186198035121, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6051250832232797, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8779047773051354, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658508825034084, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9830467054986538, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6568214240233962, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4023366079637722, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.347968251427922, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.40917497550722715, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.7488020605519061, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5366077093072064, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.7384285561975465, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6639281131356602, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5718740694197049, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.155010219665962, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.023751805943667, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.7689477808756708, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8540378761396733, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.988957465889278, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8781265895923596, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.8868448318814857, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9452782824770914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.175719359635, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2199258239804862, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.679836747712544, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.05671244507174816, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.16562408177194377, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41848464604264524, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.48597804508025, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0089519167104766, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.001603914717093, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8471349308307894, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4749166609361637, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.34784374748769875, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8769258548380144, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2207472459355047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0520160916163483, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6073042642946969, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.409496802558388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8514851483811462, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.26535729856141077, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.714803441362666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8702331847409152, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.26584573969967, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15616563149432283, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0074481815576504, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.5558514841396653, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9153712464068477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9587061361788223, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.6484920950747086, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0589124448348308, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658456294387956, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0709890143799403, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.30806821670860773, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0858690698533553, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.16276634954205538, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6149202546235681, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.620865615165737, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4763902053679143, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.3535919198182915, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.312726178678373, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.078798104563831, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8805857054030173, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.39117288961898333, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.154582364704038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.9046008262228656, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9519102302611425, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 9981
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0446931444407928, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.37521029335863765, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.409496802558388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7890493270589043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3431495502702766, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8702331847409152, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.7597266260308375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3591540370079709, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8770024622042083, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.767982694283918, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5959005206338769, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0660867965523084, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.08606840064994, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9587061361788223, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8873410907485471, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6309073159490144, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6299800798861241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.7089304997647408, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6149202546235681, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.180481382616417, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.489359816310199, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09837900250746351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9094789809820123, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2356076965203277, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.700380926672352, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5082772254424803, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5853131644770386, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9587061361788223, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7109056304162584, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.579121671681983, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8478275410311142, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.16276634954205538, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.6348637998541453, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6149202546235681, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8405670671187866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6453208569020803, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9388679295928095, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7327479656645228, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.0794347362856844, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9213525595609604, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.099922356565148, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9582233895609406, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18372324914414118, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2088821960173706, enabled: true}
-  - id: 7887
+      - {innovation: 13, source: 3, target: 7, weight: -0.8860541187511848, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.8009622345216503, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5524078922152793, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5816370922962341, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7873457248330578, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8359464256507207, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.803403110184849, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7063997218839901, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0257698130812127, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.994107657095606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.08660224990803023, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5186744200825386, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7930093055951928, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.5077916213658, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0492343704819744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.31573017888886046, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4242270601813912, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.112636149423304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8660016464140678, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2861635667819256, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.07038751579764385, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7063511266426494, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9911619851662299, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.981277411663536, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2251866318861377, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0892449272543181, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3708844018469777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7906916170199211, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.05118544887740086, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1739394469708622, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2607862448758445, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7063511266426494, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.981277411663536, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9995010448687532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6012825617881021, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.42225222471377877, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4616004162702592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0123939063484717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8792466791301324, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.1459308003274553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.6044371794869936, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.09605238987222, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5854557131693494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02077637121722886, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5814880438340484, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9731041920938686, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4241213717231447, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6520156228737541, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4604575970509557, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.229553203913292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0100637882396173, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8643126580098048, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.697037236136935, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41848464604264524, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.48597804508025, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9222847968753873, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.9454323978983674, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.25960627831316985, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.977558353176302, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8873110812117494, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8970445307336647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5040637217143753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6932844906993192, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.04007531592319005, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5735157742897925, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8902972664909701, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.05671244507174816, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.5086081773262414, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41848464604264524, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.62711455434556, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6722086498943545, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9683356324011136, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.1152518389521533, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.5946810397865867, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4412978208096665, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.25960627831316985, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.977558353176302, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8707610119493991, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0100637882396173, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.05671244507174816, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.42065865096008503, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41848464604264524, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.48597804508025, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.546358072188909, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.2524383125182466, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0491056337358318, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.25256737326459694, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.977558353176302, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7036512583071626, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.071338145783073, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1159530935034902, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6118204800050546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7364587959514739, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.18075831638822026, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.3017261327829543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9998
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.482668716172779, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.244768051778501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5465933448107432, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6554319243969959, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22675371540141986, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.8858148201494997, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.13507359534313246, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.04448364255978669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5167360704661328, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9677867452993678, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5662260639798257, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7216612488562455, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1721419396247117, enabled: true}
-  - id: 7888
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.771396958221326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4273566594333493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4252318569282928, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2026791749024892, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7741113858228788, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.36483373691558263, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3194262954739457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1639750618598557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2144080257925387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7889
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.6865677781552093, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.788204726008207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6189485601542692, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9497630345242292, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.27404848503206475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.744131238396654, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.06489274805355127, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2502401263054832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8767975304501656, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.292345813543518, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4927830810455855, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2664727318105633, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.0504282172601374, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8348846727329151, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.22411245732475016, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9207660329940746, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7173345350322411, enabled: true}
-  - id: 7890
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9857435649363038, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5822768484199403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8130795447225163, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5465933448107432, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3813509944193157, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9306898369811317, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7975302404212751, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5970810060173459, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.712613950764378, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5167360704661328, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2979456208146104, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5662260639798257, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0841676033113619, enabled: true}
-  - id: 7891
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5949008058525034, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9243771705829267, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8964468510409507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.359236110754198, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.27404848503206475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.744131238396654, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8197809653152326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8270078710909168, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2799244792447413, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.292345813543518, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2664727318105633, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.3176236259660551, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8736297405558052, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9677867452993678, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.22411245732475016, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2237449413804249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6365099276059991, enabled: true}
-  - id: 7892
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.53466708802972, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9026553842743599, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1074437521530074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8430213355565797, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5938916081467578, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8344435770754212, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.09554286421457137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.955496048820178, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7893
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6620543293062222, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8130795447225163, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3813509944193157, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.614698530111013, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5260038111543826, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7999824469093572, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5167360704661328, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5934049767352814, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5662260639798257, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.293415514697267, enabled: true}
-  - id: 7894
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.6865677781552093, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5033503755691744, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.190679918246917, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9497630345242292, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7610915905343598, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7031032021565193, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.16548597348986624, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.292345813543518, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.325366389672829, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5982811303766623, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.39440314506967716, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1492869307893776, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.127315743594051, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5675959034108718, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7137656073920509, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.0599873234536294, enabled: true}
-  - id: 7895
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.201391300497799, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18246499166478447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9255114307662848, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4257413881000888, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9153637804210828, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9574871879011735, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7996829325219588, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2144080257925387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7896
+      - {innovation: 0, source: 0, target: 5, weight: 1.0733210783484302, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9650176770795809, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2429303251773334, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8386798336188135, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 9999
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.618436549605739, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6711783086288607, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.3715026235498526, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.03240195498748, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7897
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.23918746162234142, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0044703296009723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.72410603752596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.11808177896373329, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7898
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0242139529989176, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.31817375767828016, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9481301347329574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.3936526380155023, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.199181509473669, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.275764597428445, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24391329356781244, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6282403866224657, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7899
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2716458266558677, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.04873835866077837, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8553191786244755, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8345921039602526, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4998946765159445, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.594797578455862, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.08960587795803021, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3909810801421252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.137393770237632, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 2.9281263045441754, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.728666198408766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5710182792678258, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.2166077391610153, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.0995159616755705, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.21023605913397203, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
 species:
   - id: 1
-    best_fitness: 1.0124278957322732
-    last_improved: 73
+    best_fitness: 2.127491702562216
+    last_improved: 85
     created: 0
-    members: [7800, 7801, 7802, 7803, 7804, 7805, 7806, 7807, 7808, 7809, 7810, 7811, 7812, 7813, 7814, 7815, 7816, 7817, 7818, 7819, 7820, 7821, 7822, 7823, 7824, 7825, 7826, 7827, 7828, 7829, 7830, 7831, 7832, 7833, 7834, 7835, 7836, 7837, 7839, 7840, 7841, 7842, 7843, 7844, 7845, 7846, 7847, 7848, 7849, 7850, 7851, 7852, 7853, 7854, 7855, 7856, 7857, 7858, 7859, 7860, 7861, 7862, 7863, 7864, 7865, 7866, 7867, 7868, 7869, 7870, 7871, 7872, 7873, 7874, 7875, 7876, 7877, 7878, 7879, 7880, 7881, 7882, 7883, 7884, 7885, 7886, 7887, 7888, 7889, 7890, 7891, 7892, 7893, 7894, 7895, 7896, 7897, 7898, 7899]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9912, 9913, 9914, 9915, 9916, 9917, 9918, 9920, 9921, 9922, 9923, 9924, 9925, 9926, 9927, 9928, 9929, 9930, 9932, 9933, 9934, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9942, 9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9951, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9959, 9960, 9961, 9962, 9963, 9964, 9965, 9966, 9967, 9968, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9987, 9988, 9989, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
     representative:
-      id: 7796
+      id: 9831
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: gaussian}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.265285970894093, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.233633261785255, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.8748668610857859, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.3432763133923116, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.2690178103978647, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 2.5507185670496604, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.41916690013316227, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 196
+    best_fitness: 4.918118289159479e-13
+    last_improved: 97
+    created: 94
+    members: [9919]
+    representative:
+      id: 9884
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: cosine}
+        - {id: 4, kind: input, activation: gaussian}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: gaussian}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.5033503755691744, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.6502805006050765, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.870724596596256, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.179291465550901, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.10334470402747647, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.06049321032058025, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.283231799637794, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.127315743594051, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.5675959034108718, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.6560439506473799, enabled: true}
-  - id: 155
+        - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7300812768939398, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.0766868635725342, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -3.1546806021888836, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.7558693798540228, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 0.2580760889548548, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.5912646941323925, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.2700901862914039, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.117449587445462, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.9181546130363221, enabled: true}
+  - id: 207
     best_fitness: 0
-    last_improved: 78
-    created: 78
-    members: [7838]
+    last_improved: 99
+    created: 99
+    members: [9931, 9990]
     representative:
-      id: 7838
+      id: 9931
       inputs: 5
       outputs: 4
       nodes:
@@ -3513,37 +3559,37 @@ species:
         - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: cosine}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
+        - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.4675418415486038, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.3115262541082888, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 2.6945694092796577, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.652215150773041, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.8533439975028512, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.18115740315986706, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.551093733104354, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.2450845257241154, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.42659288964174963, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.6929762787780753, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.4742508417251632, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.18856013399318428, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.2734965750453757, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.9192428138707918, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.11182839420821222, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.18673445939734667, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.5565047423595305, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.40771327512684696, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
 champion:
-  fitness: 1.0124278957322732
-  generation: 73
+  fitness: 2.127491702562216
+  generation: 85
   genome:
-    id: 7366
+    id: 8516
     inputs: 5
     outputs: 4
     nodes:
@@ -3551,32 +3597,32 @@ champion:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
 history:
   - [0, 0, 0, 0, 0, 0, 3, 6, 20, 0]
   - [1, 0, 0, 0, 0, 100, 6, 6, 20, 0]
@@ -3656,4 +3702,25 @@ history:
   - [75, 1.0124278957322732, 0.016938280850230823, 0.12085635797115057, 0, 7500, 7, 6, 20, 0]
   - [76, 1.0124278957322732, 0.010124509667446017, 0.10073528056169138, 0, 7600, 1, 6, 20.01, 0.01]
   - [77, 1.0124278957322732, 0.010124340485531166, 0.1007352975410328, 0, 7700, 2, 6, 20, 0]
-# checksum fnv1a64 ab968960e000127f
+  - [78, 1.0124278957322732, 0.020308575833518326, 0.14173258920872914, 0, 7800, 2, 6, 20, 0]
+  - [79, 1.2431400265985688, 0.03267995818063115, 0.18677846897264314, 0, 7962, 3, 6, 20, 0]
+  - [80, 1.2431400265985688, 0.020959342574009887, 0.14928917313939877, 0, 8000, 3, 6, 20, 0]
+  - [81, 1.2431400265985688, 0.015145986586774686, 0.12633870442952025, 0, 8100, 5, 6, 20, 0]
+  - [82, 1.2431400265985688, 0.01243142157325112, 0.12369086876171775, 0, 8200, 9, 6, 20, 0]
+  - [83, 1.2431400265985688, 0.012497024554104098, 0.12368599876028095, 0, 8300, 2, 6, 20, 0]
+  - [84, 1.2431400265985688, 0.012431400265985847, 0.12369087090299619, 0, 8400, 8, 6, 20, 0]
+  - [85, 2.127491702562216, 0.03370631729160792, 0.2440902801765425, 0, 8516, 5, 6, 20, 0]
+  - [86, 2.127491702562216, 0.027960961107245486, 0.22122782280172285, 0, 8600, 9, 6, 20, 0]
+  - [87, 2.127491702562216, 0.02795425155917955, 0.2212286605428719, 0, 8700, 7, 6, 20, 0]
+  - [88, 2.127491702562216, 0.022733226160538675, 0.2120331366024272, 0, 8800, 6, 6, 20, 0]
+  - [89, 2.127491702562216, 0.021274920860482736, 0.21168275127438327, 0, 8900, 9, 6, 20, 0]
+  - [90, 2.127491702562216, 0.04037442075260809, 0.2830392549715284, 0, 9000, 4, 6, 20, 0]
+  - [91, 2.127491702562216, 0.034677354949512684, 0.24904261628679586, 0, 9100, 7, 6, 20, 0]
+  - [92, 2.127491702562216, 0.04199517296427677, 0.2584776735702169, 0, 9200, 5, 6, 20, 0]
+  - [93, 2.127491702562216, 0.03467735494883462, 0.24904261628689192, 0, 9300, 4, 6, 20, 0]
+  - [94, 2.127491702562216, 0.03473771433102804, 0.24903492747613065, 0, 9400, 6, 6, 20, 0]
+  - [95, 2.127491702562216, 0.021274917076223202, 0.21168275165471218, 0, 9500, 8, 6, 20, 0]
+  - [96, 2.127491702562216, 0.0212802602240582, 0.2116822213235786, 0, 9600, 8, 6, 20, 0]
+  - [97, 2.127491702562216, 0.040965302444567156, 0.28697592448663317, 0, 9700, 8, 6, 20, 0]
+  - [98, 2.127491702562216, 0.044181814363974024, 0.2878244224966428, 0, 9800, 4, 6, 20, 0]
+# checksum fnv1a64 778e4d6e5ba036ba

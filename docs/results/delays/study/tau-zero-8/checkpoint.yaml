@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 79
+generation: 100
 inputs: 5
 outputs: 4
 config: |
@@ -48,17 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 10015440780392995845 14248009029222667753 16022924041405835019 12132719846380162676 7127325213307295930 6425849088578834678 10016960790046586899 1660359457603019485 17710392734453424677 16496628674533343092 10401835639462891535 16421437156057388253 6319367660165046725 7985753806305723569 16048309945652932134 1253318092961026467 5836505514132544098 11820099060459848320 2186746445402678456 3337619767969033345 485957341380242991 13559201165889364708 1257043859476581828 2187129899339527840 13526078442532646667 257267350248514927 4241077450597863055 9711772425727673273 11720547286475308130 17868741087310599487 12090223552889066155 15918582147350884244 10004055435547771041 8424434077806034097 4344661261509591336 16397717557459467663 14329598084604708522 12702523128562867897 11453034602042627508 8956590369354764888 10927145759667954776 11549369877739836905 13707652148069230844 9185484778884799074 13072103671482216389 12445209657891363342 11450191484485560884 11040216685723336007 17754418359544013158 525637133547596192 5707210869431024468 4936816433724607406 15306707756287226613 7320505436801345759 8621053208246735353 8171088887003875569 2668361153052634610 45913576833469092 12504990143645618143 4444419055904775677 4815538603918869082 17953421055528629851 3144360893583449911 18355368378663667573 10197400267227671323 1264031842541340932 10261679952634353247 17315624243909958663 3088825463574630869 11221566284658383819 8573592788809484805 5594825924463039258 2105616476228809926 3864657639972822548 18439275736777410277 441011499174748281 6722452328505428510 10838595607400695487 11340456551391554226 6881781650689961363 12328886911721708580 15417850033679121137 6936873259456012082 1705095897301973648 6994097201766077090 3860996696901244656 846983344706506540 423734619995948423 11551351660430370852 9303768664290273639 5947448301884815516 9068608519368796071 12658643625665192823 13034062768891292898 14781867828109531896 1948961510362283356 11526982931726236701 17489260659035341091 12429908964325936707 13975984364995507101 9988132057226210286 7673498941496935327 7008276214714170783 16357166143502454295 11401934921807583534 14619194002569813238 12130930508687644476 5501751001659541504 2980316371708478906 8932252814479238688 7996905816008379147 1392385301606974707 12608220501109447732 17420098164296252937 8629273891162032551 9378273594275279405 15550655816098795087 3706330570358068722 3720758906931445450 673799576373609966 15571740491384550567 15988446920411131673 1094871921065299923 2223682208725568495 10269803184064565532 10622229781421613212 14557235120119457191 4007371157969073648 12228365246164314802 13094049432848250224 10182087668138495372 2103832867796724086 9349846910432995787 5811992529799415526 18058498808613865453 10141435102657083578 7370407140676496350 5769264476343894061 15423874693288527615 5268496900484848872 9141702701755722008 9260370910057954598 16413255133791096613 10232909465592797173 12815676929089117867 14542893131961465729 14975282187765933272 1431610590649734510 12029255593923520514 16240878903889433491 10188867028895850893 15114124587879353604 12854255198016978035 3709053628841781776 485965618795324349 13747083100808068272 14815080178944065424 5240940080953402690 10934698370089877980 13299985609267542741 13083279846395615081 16544796053089537735 13586506053660564216 8152924510320673033 2612637224928204475 14389549906718449705 8721768566517180836 11059612075161843307 16870540913658688852 17907911888194359802 16589463490148164874 17191281714411511201 1310953955355363509 6465115234476772478 15766615895960844026 11277106093398201289 16094662575723859904 17438229234578546541 7216146877999456822 16532952076422726415 13040447927259968949 9787386854327979015 16724377599692807933 223147597080510535 5254890413174123384 4853198163509298393 3444169435412422852 8425727466926066899 4668525218136325752 8523099279360501544 17761397319895521097 11990315620415847245 12912627712378762870 4471971065131647399 1091538291440222625 7528289458221682200 16956020164922812560 4752268177826932503 2126183539752339793 15442425436040726655 9878684009547950907 10167394167493777328 5307273007890990443 2731462293267106574 6967444045051744912 8825386617453860212 3649965876528279368 16166646330706998721 13839608972562202261 15751005573477478278 1121688444162990888 7051302848286297328 3052770049205601974 15106531237443594124 5972837513053062165 5207317480902897096 6979281822460722981 12029045306152376476 10885547270612395584 11610586212438432340 14190397445823909128 6345089207167735486 4857820673639079610 15788510684117892183 17619994863627770114 17432249487545272587 16210349600942872416 3857655351551953137 16117104188561276716 8871654789080825453 10389899787356077077 7754536913252403499 8368858273901736702 5725568240038723261 9200628035847957282 6621696927073238869 16144649303419598752 2104296692860749752 12496316375836226238 8218052618308700182 13255100441644563886 1013967099395757886 13042617707278904651 2725284205500798401 81205388306349429 10061047113911939034 16753908256012531380 239339452161340569 7353669689957824867 4601466407723405494 15686413264385414038 2545464834718252437 12306842958739783533 7494776989464041811 16335025860643540944 4907207131977946338 11371660177303427498 1924389398589209333 8316676975914203527 13316735306571962639 8987695088213357675 1597979150409786159 3114191204677464881 73307428065691378 1603147406194753443 5029100475693315577 14086440661570355801 8548632780573168803 10263956250604789788 3464519854017317413 9659509463452922371 13985674924708593099 9640552439645455491 17942153803019927879 12779476067326589140 3697848563677042344 2157115047906133445 14404030128528134540 5093543264798037809 14023258499334993887 15750262276861876464 12925652547652843339 13555611762306538569 10482953747571171647 2875298562571926373 12618025068762518676 2453679772752611654 5085558665044854958 2425349663143832887 14860938712533491209 10300129232253608 11444462465071716740 10318175114091309981 5110039644098349595 18095103032600622888 6965863450710230450 11555661693933056978 11542403721421726442 4294203679167653648 17565677715547195251 18125924908477821317 448428871821798809 3477062661629274194 5028509749264920475 10120201659455950137 15242908382331807462 16194827510525677546 8589612314253030222 17185483517831779348 16067682793964769542 10198150771925031759 7717301233109838683 56
-next_genome_id: 8000
-next_species_id: 157
+rng: 625816181192312342 4618382978232542809 10668402649279839717 12791464607962252095 12384590441598367230 6071207755886168319 11514451571952921265 9446826240424467914 16072442178717595565 10537578405234065348 6103880812807774053 17985133533348772516 2678345482174392825 10456210316998263245 1683296880173902363 15718243763203145011 15003386177144167376 12645009134095189138 8936497855613232316 14976759187423696598 5048984447448574255 591804506901953633 3879508906289819475 15093479857370820027 7874631407724764432 1416448231959743942 8691782218166615082 9476389130107077472 1971543862509034241 16343851378064175734 2248232697995325406 9780203594346887855 17544002154601764137 17754181004724823212 1964229389628130399 3772086716852361339 81990851141984560 4728983674176609381 7152542108264630231 4966167616134176075 7780116169842983471 1217430907000332105 774418576875345 14768200666826183976 2834959777118805423 16921809233820569253 14697576607663420468 12240159679962623668 6025532696599757606 11185089016427370332 3770592488741413966 16606255182665085342 2751581997998547217 8107237459689196716 173414156404448813 12951625105838014368 16241530132745514150 3566330680595718367 12530982635463804521 14495689500311956958 11506483240606180014 8645098998933984189 18109932897646647572 7896110066126934520 4811992518530020862 16753219515542364524 7404412052579080731 4965217900454791161 7151019831392375510 15678074740915388491 11300316114345177270 15186923477359257795 13291694585359685422 11621292112138039353 16074835822282390750 16243569735579826290 13386165102423583409 6616728254993482947 4251534212288997350 17573466256918474067 10307954484286239865 5050112661084748661 9213413160963007681 3184170646349620386 8107947181659587208 4231372013013661582 17710726269496350601 8256950855058279355 9682386658646971864 3031462196853026277 2379096273527230945 17311479037537578122 16866880177926389272 4836675469221764075 8802146463671757894 10731914548387017842 17581135656148224043 3081260500761019641 17835881907079527972 12956319249398255284 15657514104402777348 13230014882325582278 15107991861325081214 5811570314324848566 99062454650195815 5502825086396893962 2725635466171001594 11432993982348102870 12790801176767960726 12773126050664555630 2209901764308524958 11536160943136496985 12179450500951069469 10310882806479110208 748150542614771939 10397245396889089287 13621293841187489129 10471809123790645524 13346047060111538831 3174350833424530675 13321342825090327694 7017540297769911975 8673630885456106575 3405987905666263715 15695220084517273010 835320701450744893 9787359232997491238 11310202146203131886 17748577015237788154 1920439530148519462 16970603256308920034 2971649858066429495 16875318759739513734 4191721467908272553 4496360619164495581 15817899769577562741 8240372427043223012 14136336749310564983 13737409487126804624 7397249849903204555 7842201944339083328 16793229039075005909 9179131434900678587 3946439853299609160 13774336490904748484 17347830346612619794 3270370941943645698 14885727583518208388 14028016629712737392 11475884048042154103 11931088791762609177 14246876538020992452 12756634815771876568 17692411470338430130 9669305554036300621 6766718426556929607 2834601606042741332 1731996776574020534 3545470524488359931 2947504268321475601 17026998533025872246 10061130766116002702 10486599575782372189 18345229577877753612 12385929643038113959 17239526376242832029 10327507026786761455 6539687303621148854 17263337748128049838 18252208735265782849 10160593644677714355 1747654590601276044 203605833026527422 16551214065894573826 16452161780050990014 16085445348544150991 6929557946032211321 4223816708954620676 1812179911851200134 7015862120079029371 11996322351344054821 11178806332055189012 18203502927118627122 7932631391039785963 980128568145090077 9220551984605132833 18365444825528479323 14486672357732955649 459210217939391178 12304305781168695453 16625037487168897936 18217192777716331410 834483337198807020 3984042198679773108 2523739708013750901 2662039756499370283 11210282965396664104 748006054430214208 12955235311409550864 14283197623552849465 3245276267340194738 18038976892459179501 16012707661798123386 6119016069616513403 11324969881099978539 15909073928170694792 6911243400415109123 13215829593202927937 2025281190498583063 12986346373754488830 8810909398390139455 905067527611038410 2802082084017353847 13707894231438500557 14741430690610420889 6076248676266246299 5738498146127457832 8188043542002828211 6803998846945589261 8120818677950110355 10123164898218010889 8531993689752158366 9604226207102319552 13997270349591674209 13518841654599722490 1142198336874493065 11848139700601886594 15380369221457846073 1942176415702229461 1734114735731879654 17296123039819658035 3092996496101682445 3765132456231285611 7250692692751982930 13160318606133704701 1061481291499879771 12268980391130082258 4578097662409824817 1860702297644001632 10397621698795122201 269182372406783508 14322170047310167647 2823270144580306092 4879208432735970681 14877361569643193580 20457016740003278 15558803062781813764 16169622095547314107 2797520612745276594 13580276514394846934 15467470579254361847 14091302048167975321 4506718580460228911 1876876742682162654 5321565177372029166 9101843358648457496 8565083064886018133 15759172165949780040 11330810062231470174 3641348334313211627 13605675524503371748 3640980906627551066 7843334131153614576 16889505817168613759 3375574355315004161 11557854359056179684 12704975841594289186 4752541778290158846 7760695109994877115 7661992694166981424 14586509683737344375 5606184943073413400 4429050651435033470 7479034595922154794 12052702707560736120 1312019151152622214 5064220232562595477 5023185790713942648 11761244393344791101 13941066266971681651 12837026478784183238 9394183883105346104 2295655846318783824 1209816220663819545 8161133598618909580 9864431847315813694 11032976634089228703 8927325256443611883 4685676912701917931 13309255421207820635 14836953335012628637 15608947501608913262 2456614794027140959 9156083913218976538 15137883140514568065 784989916327485333 6165325011286644742 4772562225760488388 17999585757687908190 4513419263895975687 3777618477640226397 9341163813722546807 11924178592052282043 15144529349674486967 16012342795159100873 9942696068686821907 13651957730634831342 13147277162803440868 17453068693230478043 1763042485247359424 2412879218662424730 5895710112551564620 119
+next_genome_id: 10100
+next_species_id: 208
 threshold: 6
 innovations:
-  next_node: 14
-  next_innovation: 30
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 9, 20], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 13, 28], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [4, 12, 26], [9, 5, 21], [10, 8, 23], [11, 7, 25], [12, 5, 27], [13, 8, 29]]
-  splits: [[0, 7, 11], [1, 5, 9], [2, 8, 13], [4, 5, 12], [4, 8, 10]]
+  next_node: 15
+  next_innovation: 32
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [0, 14, 30], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 9, 20], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 13, 28], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [4, 12, 26], [9, 5, 21], [10, 8, 23], [11, 7, 25], [12, 5, 27], [13, 8, 29], [14, 6, 31]]
+  splits: [[0, 6, 14], [0, 7, 11], [1, 5, 9], [2, 8, 13], [4, 5, 12], [4, 8, 10]]
 genomes:
-  - id: 7900
+  - id: 10000
     inputs: 5
     outputs: 4
     nodes:
@@ -66,67 +66,305 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7901
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 10001
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0726859508891657, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.717257133019611, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.5931923638886136, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.49249538452857194, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3761186065462556, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7495488210330936, enabled: true}
-  - id: 7902
+      - {innovation: 0, source: 0, target: 5, weight: 2.732433682381102, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8867522861487709, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.40979182553321936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.4266643045058407, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.572031229004365, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2066853133644044, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.521972737041818, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.247337181114848, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.8044065683026549, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2125436640143694, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3830453684262392, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8626383148169854, enabled: true}
+  - id: 10002
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.337391503351384, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9533680333663703, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5040637217143753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2803440834536068, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5889544249037083, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.586204325615799, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.621573327205, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8625410991268815, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4937710346809037, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.19249425180202717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.195005151243663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658508825034084, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5669767641339921, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2773615373759655, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8419315423834057, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.381525826215852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9642504623594759, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7809612386300621, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5918930466546246, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.658508825034084, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2347062286349693, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5190552593473704, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8323358721744238, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0126868054016807, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4274740478749327, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.012491527861615115, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.348007163770358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.872511611277898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.008662260818106, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.550542198560979, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6136300202331066, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.012382605651791, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3558756257516928, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.040015334387513146, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.120747449430033, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5376225289655436, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8625410991268815, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.109270174611157, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5405968481654437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.195005151243663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1173537574775378, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.0784052405627254, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8080094234433052, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7444329316553233, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7353963049218619, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4116658114958688, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.652839173705156, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2978492401636252, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0793298050067115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7331003379608103, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.79807670024607, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1042703184668528, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7809612386300621, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.029316348784953, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.338285057052675, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5060092280084056, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4529862981742934, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6758924000754941, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.3014903820338883, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1780341119903546, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0020388309736634, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7364396903339732, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3925654869519017, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.029316348784953, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.8708635474349422, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7342686744999489, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10009
     inputs: 5
     outputs: 4
     nodes:
@@ -134,169 +372,271 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.38742804167972084, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5912004215934554, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6435055869685052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.24943996988350353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9596963695059646, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.03829588611979351, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.06878621269970764, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.1918657326998476, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.12718029815968573, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9109336310845881, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7047663998209888, enabled: true}
-  - id: 7903
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2897888529566397, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.789066390115406, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8553191786244755, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8763804703817522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2621024352163866, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4257413881000888, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.98503993892206, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.831487855952328, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.835736765140777, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.08960587795803021, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7996829325219588, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9994214093135982, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7688612469255153, enabled: true}
-  - id: 7904
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5731803540660091, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2939551771895339, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5542157967676395, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4755757234247042, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9582233895609406, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18372324914414118, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.6093787277741856, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2088821960173706, enabled: true}
-  - id: 7905
+      - {innovation: 0, source: 0, target: 5, weight: 2.697752177503691, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.2590165561086044, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.715883337892328, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5460335897720985, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.669454079454634, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3128165272056505, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7019763009084532, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.411215380478898, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7453607086246945, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3800375607515195, enabled: true}
+  - id: 10010
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2640605835305463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5573475442528504, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.306278228119555, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9197966611476827, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8727084015432777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.9631665137078707, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.14410464574519422, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3662197926563191, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.20177515875694108, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5346703534452496, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.006236808684537243, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1061834398426127, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5177927323878198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6486070160201867, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.767982694283918, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3065429066890231, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8094164259494876, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.05293095945288778, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5959005206338769, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.15509578696735105, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.35580021837234166, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5177927323878198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3706019332759656, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.38790554021628115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3481860463013273, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4362862815757842, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5645649093409955, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7318880327066264, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04565742704724196, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10013
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0613047600111765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1320479615864978, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0801121555592994, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.0802895193108917, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.6223179738109907, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10573927781935313, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1106621159812438, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.022106801060415, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3800375607515195, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3963259045557932, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26990700241128496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4872815907150332, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1889192430798152, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3981821943226787, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7726484066267574, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1612729474802808, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.885764067759774, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8636494795030625, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7495488210330936, enabled: true}
-  - id: 7906
+      - {innovation: 0, source: 0, target: 5, weight: 2.7871125089231903, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0613047600111765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592086659605021, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.3050256453518725, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8727084015432777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8222663172243467, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3527296525855756, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3099979902781999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5277069199227171, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1046127046664191, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.05447842924105051, enabled: true}
+  - id: 10015
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.024413736277772, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3686966729415657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.11518389117783617, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3303515525653182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0161628365458653, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.749105788222956, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2730938088026738, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.0916901152428764, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2310595536883062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2451207038895427, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6462791027960284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7907
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5140545227599491, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.319876058800612, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0256940939013997, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.896003674048512, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8998345430723473, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3128165272056505, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7011000549613426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5004048463341617, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.040015334387513146, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3383332406990638, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2990755181273177, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.8632804261995024, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.348007163770358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.872511611277898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.3639746067168854, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6543330350234311, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5396578246873682, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5224627799904995, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10017
     inputs: 5
     outputs: 4
     nodes:
@@ -304,33 +644,407 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0742223186262416, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.323336252918085, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2978492401636252, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.381525826215852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9642504623594759, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1042703184668528, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8910326926962067, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.029316348784953, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2347062286349693, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5190552593473704, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5035923241500293, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5236066276252407, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.6608194143052868, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.120747449430033, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0125925770139244, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2361816987286676, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8251844679829912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2008812366744728, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.07828992174470628, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3029559595201734, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.0281464733357, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5292085562906697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6380831565946903, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.149248491508117, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8770024622042083, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8923012122310693, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3623453096599754, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2711317958912391, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.864969636137157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.17172091158009492, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.16529639405297, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7617812564337043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.000196273768799049, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0470501441363305, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.572031229004365, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3708844018469777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.221081351488523, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.061666834775153, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1551692614770381, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5474578284811549, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9377442264176707, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8970445307336647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.034795849402176, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7464233173431749, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6932844906993192, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.5618572093293888, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0737619350728214, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1663568654600849, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5735157742897925, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.1907859274320702, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8970445307336647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5040637217143753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0482076558701652, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6932844906993192, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2356076965203277, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3587396336396609, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.39015691814851505, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.224940723367375, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6654724219445292, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.000735039327552, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.47739025899638826, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1902312719263086, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.08299845915914829, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5047452116701612, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3076897350919513, enabled: true}
-  - id: 7908
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.636621825102756, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9249119529581695, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3800375607515195, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.200670998059152, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3298479039511804, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.369409858199884, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8848737044110884, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.408491280032664, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.194162240096103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.248375897940458, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.195005151243663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.198348130118601, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4529862981742934, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.2617338504358082, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4238063949323562, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.120747449430033, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.03282391494419512, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.794014712272027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0312226409442835, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2533194909116636, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7857139923642963, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.071768290904561, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.378634338248434, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5710895228666353, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11942645841076205, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.868441347839351, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5731510138635254, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.957462466588079, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8952307391877823, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.09627708823659187, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8916653147067249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9910521172273172, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7995533640636593, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.381525826215852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -4.1533299260338685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6945535115660404, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.9965370853148148, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8972879733403664, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.16453363767278, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9945790311189602, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.489359816310199, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09837900250746351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.09929940818201566, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2341789066302935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.549232605785473, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.4470487259775942, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2356076965203277, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.700380926672352, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.091363701945688, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5082772254424803, enabled: true}
+  - id: 10029
     inputs: 5
     outputs: 4
     nodes:
@@ -338,101 +1052,135 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.14849969093304094, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.23918746162234142, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0044703296009723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.72410603752596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7662804329086401, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6489245557031997, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7476185973394291, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.27836684542520496, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.092076344074722, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9247976646350751, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4044572531069484, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.514197396166901, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7909
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0594641311671353, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8763804703817522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4983175861907125, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.12079432410430319, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.513567951726191, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.2153298077212722, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.835736765140777, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.08960587795803021, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7910
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2897888529566397, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6680855063502242, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6629741539191754, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.789066390115406, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8553191786244755, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8763804703817522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2972990427727726, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.33707821663109144, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.40853530305601415, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8699965160563775, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3251087655463577, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3422515460849276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7911
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.2338078705672118, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0793298050067115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.868441347839351, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.7456869312048098, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.7642327866432919, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.538008816214581, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7995533640636593, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3591540370079709, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.32052162680176965, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5878782062780115, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.772954858713132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3718786184124951, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6688806564628402, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4554994477079037, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6215598342926998, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.17363464984477583, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5959005206338769, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.0502721649650445, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.489359816310199, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09837900250746351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0584132265391681, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5040637217143753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9970490290250716, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9094789809820123, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.04007531592319005, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.700380926672352, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3268433973693157, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4898386630706366, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5735157742897925, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4595025785815878, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0216423269996864, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.6072957953251548, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.151873346905664, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9525885647067485, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.872511611277898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.459491957246048, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.521972737041818, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6543330350234311, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5224627799904995, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2130181138923415, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10033
     inputs: 5
     outputs: 4
     nodes:
@@ -440,33 +1188,237 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8200448566516356, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.31045263721889715, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5120935387611043, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 3.510944445312685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09837900250746351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1320479615864978, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.318665606118227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9094789809820123, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.5618022080780614, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.0465312242014115, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3800375607515195, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.2008339025446251, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.04338305811407964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1859567339268553, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4077057637297314, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0593004276574622, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7996263830084949, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.43004309304525135, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1711081939349284, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.222285657890498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.868441347839351, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.312726178678373, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6048647305145342, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9660267348958342, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.045797587450797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3527296525855756, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7995533640636593, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5038569858540871, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.49281670796317456, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3514630105563466, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.36754505183762043, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5892563074385522, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8970445307336647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5040637217143753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5405968481654437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13653277373791928, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6932844906993192, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.9604495101013972, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.15030295173429528, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5735157742897925, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.25867659256238845, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6229961027378104, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7321625831827456, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.868441347839351, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4374746836443313, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8318372045439271, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7264239168242308, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.520812568358132, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.583393452430856, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.1413925228171022, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5033822168707616, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7912
+      - {innovation: 9, source: 4, target: 6, weight: 1.4691171286752573, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03966296898543997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.3581883589525163, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.9134173330444186, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19926729566130583, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4548025211102384, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.28713384386098173, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.1538042100433974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0421476040191773, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3562991579079249, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.2656302267006445, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7996263830084949, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7532263014338312, enabled: true}
+  - id: 10040
     inputs: 5
     outputs: 4
     nodes:
@@ -474,33 +1426,1155 @@ genomes:
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.30035506650332167, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2978492401636252, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3228193289576256, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9642504623594759, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.34508721125419917, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8312119417580075, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.864398304363712, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2347062286349693, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4755620881131932, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7996263830084949, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.881446098509163, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6691200243426774, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.4406581570714094, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.40069749642713803, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7007803773242587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.1159592310843705, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.420294884886483, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.2578311025750475, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8916653147067249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9556406250571058, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.7871125089231903, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.307662258428802, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592086659605021, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6624130463801987, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8222663172243467, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6283845821509396, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1430434392773584, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.040885911450733836, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19926729566130583, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.1538042100433974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6118204800050546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7903389411806696, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.32649043403442835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.34493696902754545, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1915591339705003, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6934178667117826, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5735157742897925, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4241213717231447, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19926729566130583, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.5670425235307595, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.820684143218899, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1590823253735225, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.157779121504022, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4604575970509557, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7996263830084949, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7830251265022778, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.1236095546591691, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.2490789647322833, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.392388490943758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2990755181273177, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.408491280032664, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.348007163770358, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.195005151243663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6370293236582394, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.08344857633581258, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.041099204498213915, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.1468182379664389, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.1613298152757634, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.7864108044061442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1859567339268553, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.000196273768799049, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7063997218839901, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6712946912045632, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.2743195393689706, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8894688648788762, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7076385895614545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1067555732228787, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5844212103153653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.10177405864771, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1565138902590077, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0709304658616658, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4749166609361637, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5305444265466697, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.763089924956646, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.040015334387513146, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.24308260172451782, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3675703331626656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5667168316776143, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2680960785025746, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4443880420294466, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.489359816310199, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1228853936362326, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.08211471193815, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8981556848145427, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9094789809820123, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.434493680223887, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8865440004548751, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.051858242045288, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8916653147067249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5082772254424803, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.718206637752417, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.46197043444893826, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6520156228737541, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.10177405864771, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1565138902590077, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2907159597089106, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0709304658616658, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.008662260818106, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.09728960223863076, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6570660704765054, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1830709365824044, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.229553203913292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7004476050989453, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9224136606067977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6088474983624725, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23271070877978017, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.21614187172965, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.572031229004365, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.195005151243663, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4185641016314487, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.058282066026867, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6042439368481056, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.11443622230013059, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.45420104710304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3670410650072061, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8867522861487709, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3878835152882202, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0689897396137527, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.010376000777837, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.2515433887200706, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.29486930075094353, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1706214762711904, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.8754898648270495, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5346703534452496, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.054754153679033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2990755181273177, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.2805138950008237, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.9069720213966885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.04701025785429769, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8587797829311996, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3445506633441944, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.101120944600545, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6543330350234311, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6756690767408385, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.288551092230497, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3798268548850832, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6272064987430965, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.1220068825890266, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6088474983624725, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.40979182553321936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0689897396137527, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.572031229004365, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.521972737041818, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.2323669434209075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2957548663379002, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.36909872378341285, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7120118827569277, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0236771151995776, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8327378226276183, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7378158903137688, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.016772311975393264, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.31152030600312614, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.12315908828358413, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3422515460849276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7913
+      - {innovation: 0, source: 0, target: 5, weight: 2.764801290010484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1636186693406927, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.04338305811407964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1859567339268553, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.133144867253343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.10177405864771, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3708844018469777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0709304658616658, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.305199153956292, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4749166609361637, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.27451226230362813, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1739394469708622, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19926729566130583, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3447206976850863, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6118204800050546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6474452863630349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.182225775560706, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.7795035775937293, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7996263830084949, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.009529684515723, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6691200243426774, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2605838395098132, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1061834398426127, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5177927323878198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0710811127829682, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.7278946961956514, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.9397298774616902, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4054981232959426, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6433136921789969, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8916653147067249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.385653873489765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.131583732873414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1896109926992768, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9651341181608438, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4279744091408305, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.7175986646585706, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.5032066358504264, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1430434392773584, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5202969554728945, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.7192263612114513, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.41987420440431844, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.3014903820338883, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.381525826215852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9642504623594759, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.487177991972375, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7809612386300621, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.029316348784953, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.5425930203591385, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3280082729422291, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5190552593473704, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6061604020430587, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.040015334387513146, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2861635667819256, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.04338305811407964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2856329503251078, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1575840143739486, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.000196273768799049, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0689897396137527, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7063997218839901, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.7787163710543408, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.6053152717880375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6840736737995216, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.12123194433630469, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1450039303304314, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.521057080609867, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.3014903820338883, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4668608038997215, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.9406978100377517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9642504623594759, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9998179950566304, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0570766084626981, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.3188968211757617, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4704496453918957, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.7871125089231903, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5417956232841394, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592086659605021, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.680240790952311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.141782695345303, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.8222663172243467, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3527296525855756, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1430434392773584, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3809143691582816, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.16212762542503212, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3312913074385633, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6088474983624725, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.40979182553321936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.868441347839351, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.312726178678373, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2265122363391423, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.521972737041818, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.659555043589626, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.0944741267629907, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6159241378712023, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7979653598526776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4003887478011596, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4923991950668356, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6578154665248106, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.3014903820338883, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2142114027122353, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.454553586719349, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5465913507935847, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8770024622042083, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.767982694283918, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1378749356986395, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5190552593473704, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8128705165047174, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9439499132542519, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1061834398426127, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5177927323878198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0793298050067115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9452782824770914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1345251539368102, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.0364336050922778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3818278299248452, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.23026298191380856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8662318959390803, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.6192690516325365, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1226205905369717, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.26154378749540386, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6456885494303445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.9652050932079543, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.1556841964720173, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.761235267379366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.05118544887740086, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09837900250746351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3414622914998386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8770024622042083, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2356076965203277, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5959005206338769, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15762625661409035, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8352587689222644, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9873913770430642, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0793298050067115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9452782824770914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.023145890214254, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7915313428483932, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.3669952936925758, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4342590879009416, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.27125409449973825, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.04338305811407964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1859567339268553, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7289538606683947, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.000196273768799049, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5050935388132065, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3892192709055173, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.05118544887740086, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7088222941224633, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4470429349427846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.8607736551149676, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3591540370079709, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.910696251399046, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3128075597174195, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.1044612156565186, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4008547211820168, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2356076965203277, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 3.0946307095097754, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7122283811856036, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0306560415798114, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6852697173769793, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5140545227599491, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3430692612373227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.49232741299864263, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2327472716107792, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6581951220301914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1565138902590077, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.13024885237854517, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6932844906993192, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.093977376043028, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7439369446096673, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 3.214546628704364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7267717921263503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7483481545337214, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.7535303835064036, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.5889398032082096, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592086659605021, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.585820928039333, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.41710574843109716, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3527296525855756, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1430434392773584, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.08707983619900592, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.21190993724355356, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3489608765118031, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5529734549503336, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.4315555990843294, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8552509130013825, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5551249662834283, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4604575970509557, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.229553203913292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10074
     inputs: 5
     outputs: 4
     nodes:
@@ -514,3076 +2588,922 @@ genomes:
       - {id: 7, kind: output, activation: cosine}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0759950440031556, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5275275633508769, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.258910149449366, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4755757234247042, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1291764097724954, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2089381640153176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.777143428863429, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 3.158263150272857, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4398106561506486, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.101013407663163, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8295570745639435, enabled: true}
-  - id: 7914
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.1293191560826483, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0888295613586196, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4650151297683767, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.96809344782467, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3303515525653182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0161628365458653, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2740086586959707, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.947152551974377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7392537558546686, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.49267864696122, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.3212327573182265, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8334425756981138, enabled: true}
-  - id: 7915
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3374463836386066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.14672395979132052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26990700241128496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9529012748882062, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.02042292379976851, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6898595815086452, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7726484066267574, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1612729474802808, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0141300860522375, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6703267514525351, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9207527285467529, enabled: true}
-  - id: 7916
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.314464705892305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2939551771895339, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7573152062260302, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3218305302458917, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.9230568429843653, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5859179413273587, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3748399180756935, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.659384276612909, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7569938502998212, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.545355262593576, enabled: true}
-  - id: 7917
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5094901015596461, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9210930391792049, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1177546054699439, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6576085170786516, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9062773631047027, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19825632998059706, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3261070847155424, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7918
+      - {innovation: 0, source: 0, target: 5, weight: 2.6996395547441527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2238135416004194, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7294677133541773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0596410607036653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9452782824770914, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.312726178678373, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.24914925652925, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6945535115660404, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3487908867685918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4849263396630779, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4529862981742934, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.37204125434738455, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10075
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.43802662029662137, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.17626103395998274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.05349774786517847, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8543848203786916, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0615054772775188, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7919
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4942802887957291, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5173060281009918, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.49096555470653613, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.3715026235498526, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.25297953018949415, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9095840988723913, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.03240195498748, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2206666754817403, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6907433677237834, enabled: true}
-  - id: 7920
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.746766985719888, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5484603823459597, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15681838748292293, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5722833000922574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1034539646651418, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4796489616544409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6046613942154668, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.361180331201926, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.6501966701026052, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.249690110651195, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8195551289659087, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.6836029951184575, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3501254726918401, enabled: true}
-  - id: 7921
+      - {innovation: 0, source: 0, target: 5, weight: 2.2861635667819256, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.7864108044061442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.276314155136009, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2978492401636252, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.381525826215852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7513928732944101, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7920454277242273, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1042703184668528, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3708844018469777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2347062286349693, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4776666843696624, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.38053071108507097, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1739394469708622, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.22460803290990083, enabled: true}
+  - id: 10076
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0888295613586196, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5598341508656215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7238667569110657, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.895636607403426, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5399440492862035, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8958640239653848, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.09693812959958659, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.1631383261753205, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7922
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.6489657982321804, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.72410603752596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.12489135610297802, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3892558535387116, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7756251587412943, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.09547609912093646, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.8021417578578387, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.35872865951298494, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7923
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2159586155239886, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0888295613586196, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.0879745145270261, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.727021303614797, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3234031913858217, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.947152551974377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5122441097779268, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.2766016844475123, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.8470876797439053, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7924
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7615098827716807, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.931572033733053, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.11518389117783617, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3303515525653182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026886895693056356, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5455448436142465, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.476739193881588, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2310595536883062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.515629520909591, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5481762590543553, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3951608482825046, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6462791027960284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7925
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9030842107690931, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6520156228737541, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2361816987286676, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.1118308144599753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5405968481654437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8587354631721482, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.28960217790662623, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4214939179759492, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.09488472720088115, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4604575970509557, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.229553203913292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10077
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2897888529566397, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0832693164287477, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7174922881023515, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.6854492394939182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.04070215571863561, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.947152551974377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8654704649061782, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9994214093135982, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6536303328588338, enabled: true}
-  - id: 7926
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.771396958221326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7229931411922679, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1567757258628668, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.41627875456380553, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7741113858228788, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7022698955992639, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8248553654284597, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.323929328409263, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.137921303511179, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2144080257925387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.700255830316986, enabled: true}
-  - id: 7927
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9067299170442613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.14672395979132052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26990700241128496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20456831550689497, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7919072271599431, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.680228252801967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.306836567406451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02855517667424201, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6608799707335882, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.05783569024627938, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8696206889506438, enabled: true}
-  - id: 7928
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5992370543384322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.39015691814851505, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2374185249242173, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7018858739679849, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6454210779880774, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9455382514187085, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7378158903137688, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07609787690187744, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.224252441442247, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.08335533693566077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7929
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.31933308952573225, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9210930391792049, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6304980984652604, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.20894238437993828, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.3665428528552073, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7329650336175026, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2874992349414539, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.29757881556208665, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2228749002982227, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.901047099823766, enabled: true}
-  - id: 7930
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.36956461344085745, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.07770074006581193, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.2452794716109876, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7726484066267574, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8446474997835302, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1059803076207921, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1612729474802808, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.4105019891135604, enabled: true}
-  - id: 7931
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.7843479613802193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5547348894359305, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.879645269061566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5624545243113528, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1039220706218642, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1661411550811645, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.6391178499333843, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.34028044184239037, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6726855132348428, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.843563086918674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3422515460849276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7932
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3552057344037003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.591142501489994, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8366595344513885, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.2815301724478133, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.29819419316270557, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0711713543354078, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7962373747818832, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6225082222380692, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.1756791511063196, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.3220807883720163, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.9843935556082701, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7933
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.304665938935049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9955942977034997, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3779519837595235, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4565447974436196, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.5796025878648337, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
-  - id: 7934
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3672765210439746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.16622832208349736, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0749246960977272, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0754865952211436, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7940200546220075, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.29861224935022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4662152645287183, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9559340179405834, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2935834183513557, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5571171596239473, enabled: true}
-  - id: 7935
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.068117185005668, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5035464756398161, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2621024352163866, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.117175433783093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.8504628184041265, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7996829325219588, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.35872865951298494, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
-  - id: 7936
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2897888529566397, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.07595449119853194, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.789066390115406, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.005142804207109775, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8763804703817522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.904606781616765, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0691302544080428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.98503993892206, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2705861294127696, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.29352655228174196, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7937
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.45421552475535804, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5432729514536656, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.879645269061566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.701846990152493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1039220706218642, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8030989503275876, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2238161389278153, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2089230347707215, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9582233895609406, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.023875575689546485, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2088821960173706, enabled: true}
-  - id: 7938
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9210930391792049, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4785204460360798, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6576085170786516, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.579487460230572, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6818245181847379, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7376989920923673, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2790485036967236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4908725947102013, enabled: true}
-  - id: 7939
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.764582488274835, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5811145348438148, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7782716999655056, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4437743721618878, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9337915161895455, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8870856599144741, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8169478934114193, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.1207337904345076, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5967156891666949, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7495488210330936, enabled: true}
-  - id: 7940
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5364126580727657, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.6711319809964023, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6392323110487121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.011195402753573808, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2902072619989071, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2790485036967236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9348564332374079, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7941
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5962824466879224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5261068865258955, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7331936854179832, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1034539646651418, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8714774097984044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3234031913858217, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7306980307469324, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 3.4215031062674304, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7942
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.771396958221326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6114432291919012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2026791749024892, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.37980126159285144, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.3294951525270284, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.630962932114373, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6548797367991798, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6510075676850312, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.79316014251514, enabled: true}
-  - id: 7943
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2652651856794144, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7491044643044402, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4070473689669338, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8553191786244755, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8763804703817522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9087971653297269, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.04070215571863561, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8608077619875067, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3313210244035324, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6987784407840989, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.03240195498748, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6223929774401327, enabled: true}
-  - id: 7944
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.746766985719888, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38146583264777484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8797046053175719, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6691210758507349, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0886529785775902, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.8869868610735607, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9906514447502577, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1612729474802808, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8636494795030625, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8696206889506438, enabled: true}
-  - id: 7945
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.4032605887724876, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.28098585062045384, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.345221995197429, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.37747011562633914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.11257530610757929, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8850930406178876, enabled: true}
-  - id: 7946
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3552057344037003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.96547627189742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0824644025699866, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08557016639468407, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5441527542976109, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2238161389278153, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9061286319335475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.35149094770895406, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9582233895609406, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18372324914414118, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.33330809264457173, enabled: true}
-  - id: 7947
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.4635531278942288, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.49281670796317456, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9094497140654083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8970445307336647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.2975642031250136, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8206087509628928, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.36754505183762043, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7892724007009033, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.915142496383197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3746298774977272, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.120747449430033, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.41045827558027403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2361816987286676, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.264323559236425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.27764312041824724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.2707598716345547, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3011203774533522, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.008662260818106, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5292085562906697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6380831565946903, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.162275563314241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6282776715591725, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.040015334387513146, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4241213717231447, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.18511255573687374, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0050278900056187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6520156228737541, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8376474586308662, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20850851659748781, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.6780129174389833, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.229553203913292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9291126539054813, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7360119417816953, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0750942402660955, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6520156228737541, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9781384373624458, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4604575970509557, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.643635801609176, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.6013609720230242, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23089212226252465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44152253247296436, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6520156228737541, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.8606327526472786, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3916364387047473, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.295171766793066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4564775723694368, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7194336741590779, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4604575970509557, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9296702306216444, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8314710802718179, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.304665938935049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.4759170644926445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7643398584950523, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2621024352163866, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7511809194907496, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.8235594721921835, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1998026777111412, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2984195797884728, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8580445499020097, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
-  - id: 7948
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.746766985719888, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.37036795803823075, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7393452274220371, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5403055408525992, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.35823940403097954, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6952064048506488, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.137921303511179, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0615054772775188, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7949
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8172563845327542, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8888933215353876, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.456512859641622, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.8357664837674488, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.6560444723613506, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7612707583498283, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7950
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.5968909994602987, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.01769919991357563, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5930799418209952, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.02408744174162, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0436152706098396, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6255777316714246, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.460984888985079, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.06973837733465826, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9171329326317325, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3149268085222239, enabled: true}
-  - id: 7951
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3552057344037003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.14672395979132052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09457104280105488, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.014823284208214882, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2783305181611443, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3739094143440775, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14343664542029622, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0064796378555856, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8762280717776141, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.3220807883720163, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020423353034603, enabled: true}
-  - id: 7952
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.616640231688543, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.06212064237457737, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2790485036967236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7953
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.733634849164979, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4273566594333493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.781209789773319, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5526978454196274, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2026791749024892, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.36483373691558263, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3194262954739457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.816572460205444, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7954
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20389608252710323, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0888295613586196, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9558613028519305, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6719099444138721, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9394436833903602, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.694144188178654, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.12975996291353364, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2577538341407128, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.023848202132572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.27444332160656404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.2549376683969116, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3022275598793307, enabled: true}
-  - id: 7955
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7233917026053163, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.41429929662259324, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.070308186672302, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7525950997240795, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969284099260045, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5416757310292433, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0147142377659473, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.048807505418184016, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.6169611899270504, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8481014690739493, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5903042966435506, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.6563880565899791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4932659799105141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2790485036967236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.35872865951298494, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
       - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
-  - id: 7956
+  - id: 10083
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5671902092230364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4273566594333493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2026791749024892, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2201123705201953, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4591786269962383, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.39847503528575184, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7957
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.7666414741255725, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.32345212891642944, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7219315602774896, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9087971653297269, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7912280407097477, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17873110877011755, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.221543327914981, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3526678798082145, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.933351583774173, enabled: true}
-  - id: 7958
+      - {innovation: 0, source: 0, target: 5, weight: -0.24934412300000397, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5140545227599491, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8498882244944879, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8375323361869311, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.689637244370398, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.10177405864771, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.273129802660897, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2347019816533005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -4.008662260818106, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9655077578244464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.402761299246102, enabled: true}
+  - id: 10084
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8307379312347332, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.1160878252743485, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.1707348864955165, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4939450116910009, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4851662086196778, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8204190728614027, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.881904845643652, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.36483373691558263, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.475793318668466, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.7029595037025331, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2634098912592546, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2144080257925387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.32537083826668844, enabled: true}
-  - id: 7959
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6016449574395925, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6435055869685052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.853298954819549, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.752973727118594, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08664782545705507, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1311639830972857, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8802856602544251, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2978566514632974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7960
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7917287561935185, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9379615686299276, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.09759129629749996, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5862948173241903, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8340003699266904, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6576085170786516, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7877980733571079, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.3091465406304352, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1794832911176627, enabled: true}
-  - id: 7961
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6760620729319586, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.11368129368468505, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2456331725784646, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3602459233396912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7962
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.304665938935049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7400021937871721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2621024352163866, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13736553421235992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5152413694856411, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7304891649634201, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1157733289018268, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0615054772775188, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
-  - id: 7963
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.14672395979132052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26990700241128496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3969531783112022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.8085634808897026, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7568216297418648, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6251402947257609, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8696206889506438, enabled: true}
-  - id: 7964
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3048281713057084, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.23679538480252538, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.11406134958786374, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35846282996244994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0547282930136923, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1031207969982977, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.145090111215994, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6345889854857167, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9909217667598123, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.4754337062948633, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3609018621450062, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8696206889506438, enabled: true}
-  - id: 7965
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.024413736277772, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.11518389117783617, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7630833704587265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.043201710675355096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.58983530443977, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.476739193881588, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16154945596186326, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.3720468369489778, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7500919460430979, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6462791027960284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7966
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.26585211887583343, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26990700241128496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1815471617943043, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7906219053827597, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.4504714993566612, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2578048415910614, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5033822168707616, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8395267849063414, enabled: true}
-  - id: 7967
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6685094171982173, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6504579366969474, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.879645269061566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.763259713385775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1039220706218642, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9083968384333012, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2238161389278153, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.2705554811080496, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9347707015225394, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7209791630321134, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0690248576221195, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6727752526229374, enabled: true}
-  - id: 7968
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.771396958221326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7910396665903473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4273566594333493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4252318569282928, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7809857165363677, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2026791749024892, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7741113858228788, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8486515404682375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.368774497774241, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.36483373691558263, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3194262954739457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.613395439822269, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1639750618598557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2144080257925387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7969
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.30218089385755204, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.9689259380221893, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8166882439891979, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.22192912639146356, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5752844230146947, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.775980044048217, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4022444219497047, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.538135210740161, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24852298794833064, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8636494795030625, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7970
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0971743683773107, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.169998544283566, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6026997723511323, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2570578405288122, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.06973837733465826, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3076897350919513, enabled: true}
-  - id: 7971
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1657776966365572, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21200997542075878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3757771110299633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4546025522478412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6765197588287702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5330147547949248, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7141065303631559, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.4164377806468584, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3616302033093872, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7499570576229955, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2432093258284076, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.458036543544417, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9994214093135982, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3076897350919513, enabled: true}
-  - id: 7972
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08587102801791467, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.302641805768235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4539131211738572, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2740086586959707, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.476739193881588, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2310595536883062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4710915552317438, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.2549376683969116, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7973
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.342419874885045, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9743034183818928, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2972990427727726, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4000051443809928, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2177633847257863, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.21311018659201753, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3422515460849276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7974
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9332505064417265, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3073734012146332, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4437743721618878, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7741113858228788, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.048473478494379, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6158821826067982, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.034116526521634216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3194262954739457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.217396914615475, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7975
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2542089758099604, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.6945973561973466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.3346533341385616, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.740186667319674, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4512708372828427, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1034539646651418, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8354034906012737, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.349883398969142, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.152732515400973, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6405809079467781, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7976
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3826064026639233, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.23918746162234142, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0044703296009723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.72410603752596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7589341365337627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.44073103345418774, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7981947126426143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6046706637158443, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8528481090354418, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.12061888190131265, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0030593393002945, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.139971647427871, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.047316576316976416, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.124253845298227, enabled: true}
-  - id: 7977
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.39015691814851505, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.825423208117222, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1560070251440913, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.408927877196152, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8327378226276183, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7069977011700186, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.802035141008796, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9028184609896726, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.33479435034707805, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1149808009416693, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7978
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2440319511098092, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8241554819826167, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.137615739804015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7120118827569277, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.28618648521431056, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.121729526454731, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.088080689165143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.3646242034067435, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.016772311975393264, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32023077780182785, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.6156917047377095, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7979
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4934278148299712, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.1034682978863293, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7980
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.690903819453363, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2939551771895339, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7838811555100973, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.010300519920467, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4755757234247042, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.06609966365384767, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7429624279196996, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.5296929492340068, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.747267845096329, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4398106561506486, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7981
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.609025371836648, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.32570287189512237, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.618436549605739, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0451064936578405, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.30882486067438814, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7338958164948198, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.1775191089229431, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.3715026235498526, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.03240195498748, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7982
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.110305608226472, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8549622706903048, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18797890787904903, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.0808871794404421, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2972990427727726, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.730978773689611, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4000051443809928, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.139028820280857, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6534022832648089, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.016772311975393264, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.1593066620203363, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6726855132348428, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.0048441160433557, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.6351434296737244, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7983
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.04289435099963465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.07442294387395142, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.11518389117783617, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1161011696295913, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3234031913858217, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.25369094808480797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.9511613083001285, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.08249173716851299, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.041741478141387, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9606519322925289, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7984
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.3010617959659463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.870894338725302, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2737791872079516, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6260774994582439, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3875150560829135, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.06622722679902537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.03404612965751222, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.03240195498748, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.535947575928204, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7985
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.19064366814164246, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6702483505211523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3608943409208693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.430115173641227, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4766823960519605, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2972990427727726, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7967320399569862, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9173921171422943, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.3327705569413286, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1248841368562037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7986
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.030761820833429487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.239275703687227, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1243868255069498, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7018858739679849, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44399005652164075, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6999978881564548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8327378226276183, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1514318487170725, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.7135105050775783, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07609787690187744, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4117316401331486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5047452116701612, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0279272088350027, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7987
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.16622832208349736, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.642492005839827, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7616157070246001, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33940363081626945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6704143086998203, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9169653596200413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5179826048445961, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.551145303407882, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -3.028660732918372, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1104910631725378, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.03683606357295821, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.16696346161147055, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3053316600802487, enabled: true}
-  - id: 7988
+      - {innovation: 0, source: 0, target: 5, weight: 2.1095053340781664, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2232372887618033, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3622473085599884, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.965327062727737, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7581081201897065, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4271308195297876, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0478707409919168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7171544903997609, enabled: true}
+  - id: 10085
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9750116482080535, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.23918746162234142, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0044703296009723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3329582534447139, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.420905904918257, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7702838915637775, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.00628805378942715, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6726855132348428, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3422515460849276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7989
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.2137770001311013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.32090497666300355, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.568356926036275, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6576085170786516, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9451576565170736, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6871829240024935, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7990
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6275545906084545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7068715441325208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0032276537664426, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2939551771895339, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.945022614389963, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7803904247465699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3303515525653182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.37688266132863624, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1359313689630741, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.476739193881588, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.0065404889025436, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3520699911659964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.449604034937419, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8809362240483665, enabled: true}
-  - id: 7991
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.746766985719888, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8689935182204378, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.879645269061566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.1369601423325806, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6665783621339693, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7543676866850816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2238161389278153, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.250714244619962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.867197490085748, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.07159695416636261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.137921303511179, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0615054772775188, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.675143428377139, enabled: true}
-  - id: 7992
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19926729566130583, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.27300996089664076, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.19760958836396986, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.6118204800050546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.6281260854151554, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5319487167821548, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.192809061041497, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.33322491561172957, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.47663594005182724, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6556053455450483, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6691200243426774, enabled: true}
+  - id: 10086
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.109405690196475, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8549622706903048, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1039220706218642, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.0808871794404421, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2051958826612506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3571388251062905, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.016772311975393264, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7174993638797322, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9582233895609406, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.1131045418488104, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.251890767836446, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1710265057786835, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7993
+      - {innovation: 0, source: 0, target: 5, weight: 1.8825285779765886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.23934883610883, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3211817403353331, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4767365856765418, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7371420529752242, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.8463429611461866, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7318880327066264, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8916653147067249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4250382968161095, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 4.035750357708524, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8067571861839404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3417661198647849, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.56774754108984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.499754204061771, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3767429670162667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1750483555469613, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.0259091201125585, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8002547513619152, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4529862981742934, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.23026298191380856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5191892125668527, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3586070901594111, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.220830657727806, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3591540370079709, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2978492401636252, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.0487542605974336, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2374870253276167, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0906235822157893, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8770024622042083, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0616680498728257, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5967877261864714, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.538392698051718, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5959005206338769, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10089
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.771396958221326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.14672395979132052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.809523728722903, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15116078298045077, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4273566594333493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0971325473041298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.867352473373618, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5510261304479926, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.3099109310503385, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1612729474802808, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.594458656643768, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8062753932759745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8636494795030625, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7994
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6868021839546854, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8150117936641337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9424290015407051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9481274509232274, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6869131816203365, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3977071782266745, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5033822168707616, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
-  - id: 7995
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5204519402335204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.23918746162234142, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0044703296009723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6085801408313796, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.72410603752596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.6597559836026465, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8548297427455795, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4427383015795168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4593384479402083, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9100312533942965, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1405714823815351, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 7996
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2659445945370607, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.1320146519218096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8562426853266653, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9836120180518995, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.31610605121441837, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.2221080188902214, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5495356086296965, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.9123306778437428, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.46734945315631005, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8525237070595693, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.0969626910147956, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.35872865951298494, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9133286252806856, enabled: true}
-  - id: 7997
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20861813106396626, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8137490034443706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5907641648479374, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8549622706903048, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7120118827569277, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.0808871794404421, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2972990427727726, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4000051443809928, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0267315134319845, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.016772311975393264, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.021409539667792, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.13588172532911247, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
       - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6726855132348428, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6605145911288266, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5025023018306225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8530738772568687, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6714904247738236, enabled: true}
-  - id: 7998
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5439218522706462, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
+  - id: 10090
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.677276160881849, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5836435676849334, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1178392626239289, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6088474983624725, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5244191837024905, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.044147538573048886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0689897396137527, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7063997218839901, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.521972737041818, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.430856953736809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.6096243577501992, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1850183143232105, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.05118544887740086, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.2862956238197123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0831752947568036, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1739394469708622, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9628943548778471, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.4112363411733921, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0044703296009723, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.15554195471686638, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6892290916204113, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7584714030330608, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6735079147973195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5295371184862916, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6566023019624899, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9229531976274812, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.0206937279956754, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4335891691832062, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.3117692295647334, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.11808177896373329, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4873848439451194, enabled: true}
-  - id: 7999
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7936125464982944, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.7537992198843722, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3633418622821903, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.08073254140158781, enabled: true}
+  - id: 10092
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4758460077715982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8892126674239396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.56774754108984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2361816987286676, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4196826156784337, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.8983558454887721, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.33012278549247404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.867152955685056, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.44428458203620913, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4860651597565964, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.879645269061566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5542157967676395, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1039220706218642, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4957906756539586, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3977033535664409, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.46258859416035897, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1739579310696682, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.285839215681563, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5900701271974973, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.94005991373779, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 3.6002936519891495, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3546408662157043, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2361816987286676, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8251844679829912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5405968481654437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.07828992174470628, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8822590307555962, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5292085562906697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.06397888776726166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6380831565946903, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1243156971858121, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5630089439206878, enabled: true}
+  - id: 10094
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3591540370079709, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.106792606115067, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8970445307336647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.36723388503213805, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.637644188979325, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.4547893822581424, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5384626361089666, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.04007531592319005, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6526060893190269, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5959005206338769, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5860619180233384, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.120747449430033, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0793298050067115, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.44976591732099, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8251844679829912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8436428073886577, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9842141775523827, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.6197476369653199, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5292085562906697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7823423646628127, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.0630898767212638, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.23026298191380856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5051788543080167, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4655027489515415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.8727089787730198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.388944015423046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32051205104696523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.107754094641598, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.186036793135078, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3128165272056505, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7427711728770472, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.33798288908051, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0478707409919168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3800375607515195, enabled: true}
+  - id: 10097
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3577538659522785, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.49281670796317456, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1749004583379776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.7170136852213265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.871343645451657, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.7250093597222187, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.36754505183762043, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.215178760025418, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.6146712897258135, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5892563074385522, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5698578893645543, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7945382169245162, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8626676173226304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5177927323878198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8318765722382129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.919028744245509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8262239378309695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.514673767810287, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8624500898625902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.36754505183762043, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.39551208402759425, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.041305098264570184, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 3.35032434639006, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5892563074385522, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.0199515483323095, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.504106791287141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3126715392544009, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0613047600111765, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18688637231330596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592086659605021, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4997183848102937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8682363633810791, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6816261247531088, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5228172519888536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.11715912670414963, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3527296525855756, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1430434392773584, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5277069199227171, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7128518177714258, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4326728279013494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8673849721173137, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
 species:
   - id: 1
-    best_fitness: 1.0124278957322732
-    last_improved: 73
+    best_fitness: 2.127491702562216
+    last_improved: 85
     created: 0
-    members: [7900, 7901, 7902, 7903, 7904, 7905, 7906, 7907, 7908, 7909, 7910, 7912, 7913, 7914, 7915, 7916, 7917, 7918, 7919, 7920, 7921, 7925, 7926, 7927, 7930, 7931, 7932, 7933, 7934, 7935, 7936, 7937, 7938, 7939, 7940, 7942, 7943, 7945, 7946, 7947, 7948, 7949, 7951, 7952, 7953, 7954, 7956, 7957, 7958, 7959, 7960, 7961, 7962, 7965, 7967, 7968, 7969, 7972, 7973, 7974, 7975, 7977, 7978, 7979, 7980, 7981, 7982, 7983, 7984, 7985, 7986, 7987, 7988, 7989, 7990, 7991, 7992, 7993, 7994, 7995, 7996, 7997, 7999]
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
     representative:
-      id: 7851
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: cosine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.10533110630034281, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.7040573483961061, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.5840168494766633, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.18633559791560228, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.2225016629576904, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.2988549550113595, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.1430050170131922, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.3477330287569812, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.2725456384376663, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.2980363545623503, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -2.4587624473067944, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.0968912792803549, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.098733731091403, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.9416425250120929, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.127315743594051, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -2.6907285497010145, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.6560439506473799, enabled: true}
-  - id: 155
-    best_fitness: 0
-    last_improved: 78
-    created: 78
-    members: [7923, 7929, 7944, 7976, 7998]
-    representative:
-      id: 7838
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.4675418415486038, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.5850435408574612, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.02724294507823162, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -2.512411611558721, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.3115262541082888, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.0242770699877124, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 2.6945694092796577, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.5362575222126673, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.652215150773041, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.8533439975028512, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.18115740315986706, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.24013981232114495, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.551093733104354, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.2450845257241154, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.42659288964174963, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.6929762787780753, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.8120162412041162, enabled: true}
-  - id: 156
-    best_fitness: 0
-    last_improved: 79
-    created: 79
-    members: [7911, 7922, 7924, 7928, 7941, 7950, 7955, 7963, 7964, 7966, 7970, 7971]
-    representative:
-      id: 7911
+      id: 9912
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: gaussian}
+        - {id: 6, kind: output, activation: gaussian}
         - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: gaussian}
+        - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.8200448566516356, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.265994613811258, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.1730133710538201, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.31045263721889715, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.5120935387611043, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6739048979701121, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.8318372045439271, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.1061614337551082, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -2.61896367283335, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.7264239168242308, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.520812568358132, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 2.583393452430856, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.1413925228171022, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.5033822168707616, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 2.751759915396576, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.34832935018617717, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.577150088861534, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.4103980916061718, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.274219679919823, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.5286539209094485, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.353499085424489, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.1049141725378608, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.0583501169443554, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.0505724020466838, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -3.4382122879070147, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.532260971612227, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.561593067061645, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.2941275433126004, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.8166195023750289, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 2.1886716566675855, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.9159261615736256, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.7460524551087658, enabled: true}
 champion:
-  fitness: 1.0124278957322732
-  generation: 73
+  fitness: 2.127491702562216
+  generation: 85
   genome:
-    id: 7366
+    id: 8516
     inputs: 5
     outputs: 4
     nodes:
@@ -3591,32 +3511,32 @@ champion:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.118674341881474, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17462063751425905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6280307105858265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05928174605862746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8165837368362117, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9381793644426095, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.9578404556570383, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.025825147577984542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9253259102819338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058596869123269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9500285423075885, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2891210627761944, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.7891684902533155, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2911863981571285, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8225329945795274, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -0.06870865885592442, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0446565629929192, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.228352633669999, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.2504990647637153, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6710960955164238, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6915126450933301, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.040584614395377, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: 0.8660512049262346, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23377542898722659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1877675220909782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0428887123770192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4658178890747995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010455529709173905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0141340493553654, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5424700872218202, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6697390462378343, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.06670173110276384, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6253458149816495, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5377485947220675, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.484648830724544, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9157046336343966, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5890954177571173, enabled: true}
 history:
   - [0, 0, 0, 0, 0, 0, 3, 6, 20, 0]
   - [1, 0, 0, 0, 0, 100, 6, 6, 20, 0]
@@ -3697,4 +3617,25 @@ history:
   - [76, 1.0124278957322732, 0.010124509667446017, 0.10073528056169138, 0, 7600, 1, 6, 20.01, 0.01]
   - [77, 1.0124278957322732, 0.010124340485531166, 0.1007352975410328, 0, 7700, 2, 6, 20, 0]
   - [78, 1.0124278957322732, 0.020308575833518326, 0.14173258920872914, 0, 7800, 2, 6, 20, 0]
-# checksum fnv1a64 5253b5c5caf81487
+  - [79, 1.2431400265985688, 0.03267995818063115, 0.18677846897264314, 0, 7962, 3, 6, 20, 0]
+  - [80, 1.2431400265985688, 0.020959342574009887, 0.14928917313939877, 0, 8000, 3, 6, 20, 0]
+  - [81, 1.2431400265985688, 0.015145986586774686, 0.12633870442952025, 0, 8100, 5, 6, 20, 0]
+  - [82, 1.2431400265985688, 0.01243142157325112, 0.12369086876171775, 0, 8200, 9, 6, 20, 0]
+  - [83, 1.2431400265985688, 0.012497024554104098, 0.12368599876028095, 0, 8300, 2, 6, 20, 0]
+  - [84, 1.2431400265985688, 0.012431400265985847, 0.12369087090299619, 0, 8400, 8, 6, 20, 0]
+  - [85, 2.127491702562216, 0.03370631729160792, 0.2440902801765425, 0, 8516, 5, 6, 20, 0]
+  - [86, 2.127491702562216, 0.027960961107245486, 0.22122782280172285, 0, 8600, 9, 6, 20, 0]
+  - [87, 2.127491702562216, 0.02795425155917955, 0.2212286605428719, 0, 8700, 7, 6, 20, 0]
+  - [88, 2.127491702562216, 0.022733226160538675, 0.2120331366024272, 0, 8800, 6, 6, 20, 0]
+  - [89, 2.127491702562216, 0.021274920860482736, 0.21168275127438327, 0, 8900, 9, 6, 20, 0]
+  - [90, 2.127491702562216, 0.04037442075260809, 0.2830392549715284, 0, 9000, 4, 6, 20, 0]
+  - [91, 2.127491702562216, 0.034677354949512684, 0.24904261628679586, 0, 9100, 7, 6, 20, 0]
+  - [92, 2.127491702562216, 0.04199517296427677, 0.2584776735702169, 0, 9200, 5, 6, 20, 0]
+  - [93, 2.127491702562216, 0.03467735494883462, 0.24904261628689192, 0, 9300, 4, 6, 20, 0]
+  - [94, 2.127491702562216, 0.03473771433102804, 0.24903492747613065, 0, 9400, 6, 6, 20, 0]
+  - [95, 2.127491702562216, 0.021274917076223202, 0.21168275165471218, 0, 9500, 8, 6, 20, 0]
+  - [96, 2.127491702562216, 0.0212802602240582, 0.2116822213235786, 0, 9600, 8, 6, 20, 0]
+  - [97, 2.127491702562216, 0.040965302444567156, 0.28697592448663317, 0, 9700, 8, 6, 20, 0]
+  - [98, 2.127491702562216, 0.044181814363974024, 0.2878244224966428, 0, 9800, 4, 6, 20, 0]
+  - [99, 2.127491702562216, 0.031678258376468656, 0.2346947970996629, 0, 9900, 3, 6, 20.02, 0.02]
+# checksum fnv1a64 38ece9d1340d3209

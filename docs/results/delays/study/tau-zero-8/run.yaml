@@ -1,4 +1,4 @@
-# checksum fnv1a64 92ffb5b095b53dc4
+# checksum fnv1a64 9ab92b8cf8fb8db2
 taugait_run: 1
 run_id: tau-zero-8-a9c36e0f
 method: tau-zero
@@ -14,3 +14,7 @@ sessions:
     build_type: RelWithDebInfo
     setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
     started: 2026-12-24T09:11:41Z
+  - commit: d7754b214ff3742ce3d2b8270618509f02512b82
+    build_type: RelWithDebInfo
+    setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
+    started: 2026-12-24T09:56:48Z

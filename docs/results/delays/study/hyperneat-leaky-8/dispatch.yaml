@@ -1,0 +1,12 @@
+requests: 2602
+redispatched: 229
+backup_copies: 0
+duplicate_results: 74
+stale_results: 4
+results_for_other_runs: 2587
+implausible_results: 0
+workers_lost: 121
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 25
+rescored_contradicted: 0

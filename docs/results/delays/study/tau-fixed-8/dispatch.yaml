@@ -1,0 +1,12 @@
+requests: 4294
+redispatched: 637
+backup_copies: 0
+duplicate_results: 219
+stale_results: 17
+results_for_other_runs: 4317
+implausible_results: 0
+workers_lost: 326
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 40
+rescored_contradicted: 0
