@@ -4,6 +4,9 @@
 # or only some test executables, built and run alone (what scripts/test.sh does for the threaded
 # cores under ThreadSanitizer):
 #   TAUGAIT_SANITIZE_TARGETS="test_a test_b" scripts/sanitize.sh thread
+# or only some executables built, then ctest with the arguments given (what scripts/test.sh does
+# for the unit tests under AddressSanitizer):
+#   TAUGAIT_SANITIZE_TARGETS="test_a fuzz_replay_b" scripts/sanitize.sh address -L unit
 # address: AddressSanitizer and UndefinedBehaviorSanitizer, aborting on the first report (leaks
 # included); thread: ThreadSanitizer. Our code is instrumented, Debian's Fast DDS, Bullet and
 # yaml-cpp are not (a race or overflow inside them is not seen). The Python module is left out
@@ -34,7 +37,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:halt_on_erro
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
-if [[ -n $targets ]]; then
+if [[ -n $targets && $# -eq 0 ]]; then
   status=0
   for t in $targets; do
     echo "== $t under the $kind sanitizer"

@@ -27,6 +27,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev                  # libFuzzer targets with ASan/UBSan (scripts/fuzz.sh)
   clang-format                                 # the format check of the test suite (.clang-format)
+  clang-tidy                                   # the static checks of the test suite (.clang-tidy, scripts/tidy.sh)
   iproute2 util-linux                          # ip, unshare: the private network namespace of the tests
   tshark                                       # the wire witness in the tests
   cyclonedds-dev cyclonedds-tools              # another vendor's DDS and idlc: the interoperability tests

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite: set up (install what is missing, build), then run every ctest test inside
 # a private network namespace (labels unit, integration, fault, security, multihost, fuzz), then
-# a bounded fuzz run of every libFuzzer target (TAUGAIT_FUZZ_SECONDS each, default 30; 0 skips).
-# Extra arguments go to ctest (e.g. -L unit, -R Profiles) and skip the fuzz run.
+# a bounded fuzz run of every libFuzzer target (TAUGAIT_FUZZ_SECONDS each, default 30; 0 skips),
+# the threaded cores under ThreadSanitizer, clang-tidy over our sources, and every unit-test
+# executable under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Extra arguments go to ctest (e.g. -L unit, -R Profiles) and skip everything after it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -18,4 +20,21 @@ fi
 if [[ $# -eq 0 && ${TAUGAIT_TSAN:-1} != 0 ]]; then
   TAUGAIT_SANITIZE_TARGETS="test_batch_evaluator test_view_server test_ax12_bus test_servo_robot" \
     scripts/sanitize.sh thread
+fi
+# clang-tidy's bugprone, concurrency and performance checks over our sources (.clang-tidy).
+# TAUGAIT_TIDY=0 skips it.
+if [[ $# -eq 0 && ${TAUGAIT_TIDY:-1} != 0 ]]; then
+  scripts/tidy.sh
+fi
+# Every unit-test executable (the byte-level decoders, the cores with fake clocks) under ASan +
+# UBSan, aborting on the first report. The integration suites under them: scripts/sanitize.sh
+# address (too long for this run on 2 cores). TAUGAIT_ASAN=0 skips it.
+if [[ $# -eq 0 && ${TAUGAIT_ASAN:-1} != 0 ]]; then
+  units=$(ctest --test-dir build -L unit --show-only=json-v1 | python3 -c '
+import json, os, sys
+tests = json.load(sys.stdin)["tests"]
+print(" ".join(sorted({os.path.basename(t["command"][0]) for t in tests
+                       if "command" in t and os.path.basename(t["command"][0]).startswith(("test_", "fuzz_replay_"))})))')
+  # (Deploy checks the systemd units against the taugait binary, which this build leaves out.)
+  TAUGAIT_SANITIZE_TARGETS="$units" scripts/sanitize.sh address -L unit -E '^Deploy\.'
 fi

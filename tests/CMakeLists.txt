@@ -160,6 +160,11 @@ add_test(NAME Format.TheCheckNamesAMisformattedFile
          COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/format/checker_catches.sh
                  ${PROJECT_SOURCE_DIR}/tests/format/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Format.TheCheckNamesAMisformattedFile PROPERTIES LABELS unit)
+# The .clang-tidy that scripts/tidy.sh runs over the sources (after ctest) fails each enforced
+# family's finding.
+add_test(NAME Tidy.TheConfigurationFailsEachEnforcedCheck
+         COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/tidy/checker_catches.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Tidy.TheConfigurationFailsEachEnforcedCheck PROPERTIES LABELS unit)
 
 # The results page's multiplicity policy covers every test it prints: page_tests.csv, made from
 # the page by scripts/page_tests.py, must match it (a p added to the page without rerunning the

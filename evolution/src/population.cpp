@@ -155,7 +155,8 @@ std::vector<std::uint32_t> apportion(const std::vector<double>& shares, std::uin
   std::vector<std::pair<double, std::size_t>> rem;
   std::uint32_t given = 0;
   for (std::size_t i = 0; i < shares.size(); ++i) {
-    const double exact = sum > 0 ? total * shares[i] / sum : static_cast<double>(total) / shares.size();
+    const double exact =
+        sum > 0 ? total * shares[i] / sum : static_cast<double>(total) / static_cast<double>(shares.size());
     out[i] = static_cast<std::uint32_t>(std::floor(exact));
     given += out[i];
     rem.emplace_back(exact - out[i], i);
@@ -200,13 +201,14 @@ std::vector<Genome> Population::breed_species(std::span<const double> fitness) {
         children.push_back(std::move(elite));
       }
     }
-    const std::size_t survivors =
-        std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(config_.survival_threshold * group.size())));
+    const std::size_t survivors = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(config_.survival_threshold * static_cast<double>(group.size()))));
     for (; quota > 0; --quota) {
       const Member& p = group[below(state_.rng, survivors)];
       const Genome& parent = genomes[p.index];
       Genome child;
       bool crossed = false;
+      // NOLINTNEXTLINE(bugprone-branch-clone): one branch per reproduction rule, tested in the RNG's order
       if (survivors == 1 && groups.size() == 1) {
         child = parent;  // nobody to mate with
       } else if (chance(state_.rng, config_.mutation_only_fraction)) {
@@ -305,6 +307,7 @@ std::vector<Genome> Population::breed_global_roulette(std::span<const double> fi
     const Genome& parent = genomes[p.index];
     Genome child;
     bool crossed = false;
+    // NOLINTNEXTLINE(bugprone-branch-clone): one branch per reproduction rule, tested in the RNG's order
     if (chance(state_.rng, config_.mutation_only_fraction)) {
       child = parent;
     } else if (groups.size() > 1 && chance(state_.rng, config_.interspecies_mating)) {

@@ -177,7 +177,7 @@ SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout&
         in[3] = to[k].y;
         in[4] = std::hypot(to[k].x - from[j].x, to[k].y - from[j].y);
         cppn.evaluate(std::span<const double>(in, cppn_inputs(layout)), outputs);
-        const double w = cppn_outputs(method) == 2 ? out[stage] : out[2 * stage];
+        const double w = cppn_outputs(method) == 2 ? out[stage] : out[2 * static_cast<std::ptrdiff_t>(stage)];
         if (!(std::fabs(w) > layout.weight_threshold)) continue;
         SubstrateLink link{j, k, scale_weight(w, layout.weight_threshold, layout.max_weight), 0};
         if (method == Method::tau_hyperneat) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <system_error>
 #include <vector>
 
 #include <cstring>
@@ -33,10 +34,11 @@ std::optional<int> read_timer(const std::string& file) {
 std::string request_low_latency(int fd) {
   serial_struct ss{};
   if (::ioctl(fd, TIOCGSERIAL, &ss) != 0)
-    return std::string("the driver has no serial settings (") + std::strerror(errno) + ")";
+    return std::string("the driver has no serial settings (") + std::generic_category().message(errno) + ")";
   if (ss.flags & ASYNC_LOW_LATENCY) return "";
   ss.flags |= ASYNC_LOW_LATENCY;
-  if (::ioctl(fd, TIOCSSERIAL, &ss) != 0) return std::string("TIOCSSERIAL refused: ") + std::strerror(errno);
+  if (::ioctl(fd, TIOCSSERIAL, &ss) != 0)
+    return std::string("TIOCSSERIAL refused: ") + std::generic_category().message(errno);
   return "";
 }
 
@@ -90,7 +92,8 @@ std::optional<double> measure_reply_latency(SerialPort& port, unsigned baud, std
   BusTiming wire;
   wire.baud = baud;
   // A ping and its reply: 6 and 6 bytes on Protocol 1.0, 10 and 14 on 2.0.
-  const double wire_ms = (v1 ? wire.expected(6, 6) : wire.expected(10, 14)).count() / 1000.0;
+  const double wire_ms =
+      std::chrono::duration<double, std::milli>(v1 ? wire.expected(6, 6) : wire.expected(10, 14)).count();
   std::vector<double> ms;
   for (int round = 0; round < 3 && ms.size() < 5; ++round) {
     for (std::uint8_t id : ids) {

@@ -29,6 +29,12 @@ std::vector<BusSupervisor::Event> BusSupervisor::take_events() {
   return out;
 }
 
+namespace {
+double in_ms(std::chrono::microseconds d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
+}  // namespace
+
 void BusSupervisor::plan_reads(Clock::time_point now) {
   if (now < next_plan_) return;
   next_plan_ = now + std::chrono::seconds(2);
@@ -41,7 +47,7 @@ void BusSupervisor::plan_reads(Clock::time_point now) {
       overrun_reported_ = true;
       events_.push_back({true, fmt::format("bus: one Sync Read of every servo takes {:.1f} ms, more than 80 % of the "
                                            "{:.0f} ms cycle: the cycles run late",
-                                           all.count() / 1000.0, period_.count() / 1000.0)});
+                                           in_ms(all), in_ms(period_))});
     }
     return;
   }
@@ -49,17 +55,17 @@ void BusSupervisor::plan_reads(Clock::time_point now) {
   const std::size_t n = reads_per_cycle(period_, goals, one_read, robot::kJointCount);
   if (n == robot_.reads_per_cycle()) return;
   robot_.set_reads_per_cycle(n);
-  const double cycle_ms = period_.count() / 1000.0;
+  const double cycle_ms = in_ms(period_);
   if (n == robot::kJointCount) {
     events_.push_back({false, fmt::format("bus: a READ takes {:.1f} ms: every servo is read each {:.0f} ms cycle",
-                                          one_read.count() / 1000.0, cycle_ms)});
+                                          in_ms(one_read), cycle_ms)});
   } else {
-    const double every = cycle_ms * static_cast<double>((robot::kJointCount + n - 1) / n);
+    const std::size_t cycles_per_reading = (robot::kJointCount + n - 1) / n;  // rounded up
+    const double every = cycle_ms * static_cast<double>(cycles_per_reading);
     events_.push_back(
         {true, fmt::format("bus: a READ takes {:.1f} ms (adapter latency {:.0f} ms planned): {} of {} servos are read "
                            "per {:.0f} ms cycle, each every {:.0f} ms; goals still go out every cycle",
-                           one_read.count() / 1000.0, bus_.timing().adapter_latency_ms, n, robot::kJointCount, cycle_ms,
-                           every)});
+                           in_ms(one_read), bus_.timing().adapter_latency_ms, n, robot::kJointCount, cycle_ms, every)});
   }
 }
 

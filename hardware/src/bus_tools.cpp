@@ -59,7 +59,7 @@ std::uint8_t baud_register(unsigned bps, robot::DxlProtocol protocol) {
   }
   if (bps > 1000000) throw BusToolError(fmt::format("an AX-12A cannot run at {} bps: 1 Mbps is its fastest", bps));
   const long v = std::lround(2e6 / bps) - 1;
-  const double actual = v >= 0 && v <= 254 ? 2e6 / (v + 1) : 0;
+  const double actual = v >= 0 && v <= 254 ? 2e6 / static_cast<double>(v + 1) : 0;
   if (v < 0 || v > 254 || std::fabs(actual - bps) > 0.03 * bps)
     throw BusToolError(
         fmt::format("an AX-12A cannot run at {} bps: the nearest it has is {:.0f} bps (register {}), "

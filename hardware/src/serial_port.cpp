@@ -11,12 +11,13 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <system_error>
 
 namespace taugait::hardware {
 
 namespace {
 [[noreturn]] void fail(const std::string& what, const std::string& path) {
-  throw SerialError(what + " '" + path + "': " + std::strerror(errno));
+  throw SerialError(what + " '" + path + "': " + std::generic_category().message(errno));
 }
 
 speed_t speed_of(unsigned baud) {
@@ -97,7 +98,8 @@ SerialPort::~SerialPort() {
 void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
   // A device that stops taking data (its buffer full) must not hang the bus thread: the bytes get
   // four times their time on the wire (10 bits each), plus 20 ms, and then the write fails.
-  const auto wire = std::chrono::microseconds(static_cast<long long>(1e6 * 10.0 * bytes.size() / baud_));
+  const auto wire =
+      std::chrono::microseconds(static_cast<long long>(1e6 * 10.0 * static_cast<double>(bytes.size()) / baud_));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(20) + 4 * wire;
   std::size_t done = 0;
   while (done < bytes.size()) {

@@ -29,7 +29,7 @@ ServoRobot::ServoRobot(std::unique_ptr<ServoBus> bus, HardwareConfig config, Now
 ServoRobot::ServoRobot(Ax12Bus& bus, HardwareConfig config, Now now)
     : ServoRobot(std::make_unique<Ax12ServoBus>(bus), std::move(config), std::move(now)) {}
 
-ServoRobot::ServoRobot(Protocol2Bus& bus, HardwareConfig config, Now now)
+ServoRobot::ServoRobot(Protocol2Bus& bus, const HardwareConfig& config, Now now)
     : ServoRobot(std::make_unique<XServoBus>(bus, config), config, std::move(now)) {}
 
 int ServoRobot::units_of(std::size_t j, double rad) const {
@@ -240,6 +240,7 @@ robot::RobotState ServoRobot::read() {
     (phase_[j] != ServoPhase::not_started ? running : waiting).push_back(j);
   }
   std::vector<std::uint8_t> ids;
+  ids.reserve(running.size());
   for (auto j : running) ids.push_back(c_.joints[j].id);
   const auto samples = ids.empty() ? std::vector<std::optional<ServoSample>>{} : bus_->read(ids);
   for (std::size_t k = 0; k < running.size(); ++k) take_sample(running[k], samples[k]);

@@ -185,7 +185,7 @@ bool VirtualBus::hears(const VirtualServo& s) const {
   return line_baud_ == 0 || std::fabs(double(s.baud()) - line_baud_) <= 0.03 * line_baud_;
 }
 
-VirtualBus::VirtualBus(std::vector<std::uint8_t> ids, std::uint64_t seed) : rng_(seed) {
+VirtualBus::VirtualBus(const std::vector<std::uint8_t>& ids, std::uint64_t seed) : rng_(seed) {
   for (auto id : ids) servos_.emplace_back(id);
 }
 

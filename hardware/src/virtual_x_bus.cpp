@@ -234,7 +234,7 @@ void VirtualXServo::advance(double dt) {
   const double count_per_s_per_unit = 0.229 / 60 * 4096;
   const auto profile = value(112, 4);
   const double limit = std::min(full_speed, static_cast<double>(value(44, 4)) * count_per_s_per_unit);
-  const double max_speed = profile == 0 ? limit : std::min(limit, profile * count_per_s_per_unit);
+  const double max_speed = profile == 0 ? limit : std::min(limit, static_cast<double>(profile) * count_per_s_per_unit);
   double v = 0;
   if (drives && dt > 0) {
     const double goal = static_cast<double>(value(116, 4));
@@ -271,7 +271,7 @@ void VirtualXServo::advance(double dt) {
   if (now & table_[63]) raise(now & table_[63]);
 }
 
-VirtualXBus::VirtualXBus(const robot::ServoModel& model, std::vector<std::uint8_t> ids, std::uint64_t seed)
+VirtualXBus::VirtualXBus(const robot::ServoModel& model, const std::vector<std::uint8_t>& ids, std::uint64_t seed)
     : rng_(seed) {
   for (auto id : ids) servos_.emplace_back(model, id);
 }

@@ -307,7 +307,7 @@ void BulletRobot::write(const robot::JointTargets& targets) {
       return false;
     });
   }
-  const double steps = std::lround(period_ / dt_);
+  const double steps = static_cast<double>(std::lround(period_ / dt_));
   for (auto& t : applied_torque_) t /= steps;
   time_ += period_;
 }

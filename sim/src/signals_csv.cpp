@@ -87,6 +87,7 @@ SignalsFile read_signals_csv(const std::filesystem::path& file, const std::vecto
   std::vector<std::string> position_names, command_names;
   for (const auto& n : joint_names) position_names.push_back("position_" + n), command_names.push_back("command_" + n);
   std::vector<std::size_t> position_cols;
+  position_cols.reserve(position_names.size());
   for (const auto& n : position_names) position_cols.push_back(required(n));
   const auto command_cols = group(command_names);
   const auto base_cols = group({kBase[0], kBase[1], kBase[2]});

@@ -74,9 +74,10 @@ TrialResult TrialScorer::finish() const {
   // puts the same number of reversals in both, give or take one: it keeps the whole window's rate
   // (and its resolution). Otherwise the rhythm changed, and the quieter half's rate counts.
   const long window_ticks = std::max(0L, ticks_ - window_start_);
-  const long mid = window_start_ + window_ticks / 2;
-  const double first = static_cast<double>(window_ticks / 2) / p_.control_rate;
-  const double second = static_cast<double>(window_ticks - window_ticks / 2) / p_.control_rate;
+  const long first_ticks = window_ticks / 2;  // the first half is the shorter one of an odd window
+  const long mid = window_start_ + first_ticks;
+  const double first = static_cast<double>(first_ticks) / p_.control_rate;
+  const double second = static_cast<double>(window_ticks - first_ticks) / p_.control_rate;
   auto joint_frequency = [&](int j) {
     if (p_.frequency_rule == FrequencyRule::window)
       return window > 0 ? static_cast<double>(counters_[j].reversals()) / per_cycle / window : 0.0;

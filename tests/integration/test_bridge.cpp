@@ -103,7 +103,12 @@ TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.insert(4); });
   ASSERT_TRUE(state_until([](const msg::JointState& x) { return x.error_flags()[4] & msg::JOINT_FLAG_NO_RESPONSE; }))
       << bridge.err();
-  EXPECT_FALSE(s.error_flags()[3] & msg::JOINT_FLAG_NO_RESPONSE);
+  // One reading of another servo may miss on a loaded machine (instrumented, say); what matters
+  // is that they keep answering while servo 4 is silent.
+  EXPECT_TRUE(state_until([](const msg::JointState& x) {
+    return (x.error_flags()[4] & msg::JOINT_FLAG_NO_RESPONSE) && !(x.error_flags()[3] & msg::JOINT_FLAG_NO_RESPONSE);
+  })) << "servo 3 stopped answering while servo 4 was silent\n"
+      << bridge.err();
   emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.erase(4); });
 
   // Servo 2 overloads: the alarm zeroes Torque Limit; the bridge writes it back.

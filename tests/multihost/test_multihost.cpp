@@ -182,8 +182,8 @@ TEST(MultiHost, AWorkerHostCutOffMidGenerationIsSurvived) {
 TEST(MultiHost, AQuarterOfEightWorkersKilledAndRestartedChangesNothing) {
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh("quarter");
-  // The two victims (hosts 2 and 3) are the run's only workers until they die, so both certainly
-  // hold work then; the six others and the two restarted ones (new ids, as a rebooted machine's
+  // The two victims (hosts 2 and 3) are the run's only workers until they die, so generation 0's
+  // work goes to them; the six others and the two restarted ones (new ids, as a rebooted machine's
   // default id would be) join after.
   Process v2(on_host(2, "lan", {"worker", "--id", "victim2"}));
   Process v3(on_host(3, "lan", {"worker", "--id", "victim3"}));
@@ -206,10 +206,12 @@ TEST(MultiHost, AQuarterOfEightWorkersKilledAndRestartedChangesNothing) {
   ASSERT_EQ(finish(service), 0) << service.err();
   EXPECT_EQ(run_statistics(dir), reference());
   // Nothing lost and nothing counted twice: the workers' counted results are exactly the run's 36
-  // evaluations, and both victims were lost with work that went to others.
+  // evaluations, and both victims were lost, with work that went to others. (At least one of
+  // them held work: on a slow machine, instrumented say, the other's first request may still be
+  // on its way 300 ms after it joined.)
   const YAML::Node dispatch = YAML::LoadFile((dir / "dispatch.yaml").string());
   EXPECT_EQ(dispatch["workers_lost"].as<int>(), 2) << service.err();
-  EXPECT_GE(dispatch["redispatched"].as<int>(), 2) << service.err();
+  EXPECT_GE(dispatch["redispatched"].as<int>(), 1) << service.err();
   long results = 0;
   for (const YAML::Node& w : dispatch["workers"]) results += w["results"].as<long>();
   EXPECT_EQ(results, 36) << service.err();

@@ -15,7 +15,7 @@ fs::path installed_beside(const fs::path& file, int levels) {
   std::error_code ec;
   fs::path dir = file.parent_path();
   for (int i = 0; i < levels && !dir.empty() && dir != dir.root_path(); ++i, dir = dir.parent_path()) {
-    const fs::path installed = dir.parent_path() / "share" / "taugait";
+    fs::path installed = dir.parent_path() / "share" / "taugait";
     if (fs::is_directory(installed / "configs", ec)) return installed;
   }
   return {};
@@ -27,7 +27,7 @@ fs::path data_dir() {
   std::error_code ec;
   // The binary: <prefix>/bin/taugait.
   if (const fs::path exe = fs::read_symlink("/proc/self/exe", ec); !ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "taugait";
+    fs::path installed = exe.parent_path().parent_path() / "share" / "taugait";
     if (fs::is_directory(installed / "configs", ec)) return installed;
   }
   // A shared object holding this code (the Python module:

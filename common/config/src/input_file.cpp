@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <system_error>
 
 namespace taugait::config {
 
@@ -24,7 +25,7 @@ std::string kind_of(mode_t mode) {
 int open_regular(const std::filesystem::path& path, const std::string& what, std::string& error) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) {
-    error = "cannot read " + what + " '" + path.string() + "': " + std::strerror(errno);
+    error = "cannot read " + what + " '" + path.string() + "': " + std::generic_category().message(errno);
     return -1;
   }
   struct stat st {};
@@ -63,7 +64,7 @@ std::string read_input_file(const std::filesystem::path& path, std::size_t max_b
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      error = "cannot read " + what + " '" + path.string() + "': " + std::strerror(errno);
+      error = "cannot read " + what + " '" + path.string() + "': " + std::generic_category().message(errno);
       text.clear();
       break;
     }

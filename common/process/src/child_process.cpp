@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <system_error>
 #include <thread>
 
 extern char** environ;
@@ -19,6 +20,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const SpawnOpti
   if (argv.empty()) throw std::invalid_argument("a child process needs at least its name (argv[0])");
   std::vector<std::string> args = argv;
   std::vector<char*> a;
+  a.reserve(args.size() + 1);
   for (auto& s : args) a.push_back(s.data());
   a.push_back(nullptr);
   const std::string name = o.program.empty() ? "`" + argv[0] + "` (this executable)" : o.program;
@@ -29,7 +31,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const SpawnOpti
     log_fd = ::open(o.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (log_fd < 0) {
       const int err = errno;
-      throw SpawnError("cannot start " + name + ": its log '" + o.log + "' cannot be written: " + std::strerror(err),
+      throw SpawnError("cannot start " + name + ": its log '" + o.log +
+                           "' cannot be written: " + std::generic_category().message(err),
                        err);
     }
   }
@@ -57,7 +60,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const SpawnOpti
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (log_fd >= 0) ::close(log_fd);
-  if (rc != 0) throw SpawnError("cannot start " + name + ": " + std::strerror(rc), rc);
+  if (rc != 0) throw SpawnError("cannot start " + name + ": " + std::generic_category().message(rc), rc);
   pid_ = pid;
 }
 

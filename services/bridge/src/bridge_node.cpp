@@ -118,7 +118,8 @@ struct Hardware {  // port, bus, robot and supervisor, rebuilt when the port com
             fmt::format("{} of 9 servos did not answer and missing_servo is refuse", report.missing.size()));
       }
       spdlog::info("start-up: {} servos held where they are in {:.0f} ms, {} EEPROM bytes written",
-                   robot::kJointCount - report.missing.size(), report.took.count() / 1000.0, report.eeprom_bytes);
+                   robot::kJointCount - report.missing.size(),
+                   std::chrono::duration<double, std::milli>(report.took).count(), report.eeprom_bytes);
       supervisor = std::make_unique<hw::BusSupervisor>(*robot, Clock::now());
       if (failures) spdlog::info("serial port {} is back after {} failed attempt(s)", c.port, failures);
       failures = 0;

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 namespace taugait::cli {
@@ -72,7 +73,7 @@ void SessionRecording::check_target(const std::string& file) {
     throw std::invalid_argument("--record " + file + ": the directory '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
     throw std::invalid_argument("--record " + file + ": the directory '" + dir.string() +
-                                "' is not writable: " + std::strerror(errno));
+                                "' is not writable: " + std::generic_category().message(errno));
   if (fs::is_directory(file, ec)) throw std::invalid_argument("--record " + file + " is a directory");
 }
 

@@ -353,7 +353,7 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   e->require_subcommand(1);
 
   // `run NAME|FILE` runs any experiment; `paper` is `run paper`, the seed paper's own study.
-  auto add_study = [&](CLI::App* p, std::shared_ptr<StudyOptions> o) {
+  auto add_study = [&](CLI::App* p, const std::shared_ptr<StudyOptions>& o) {
     CLI::Option* resume =
         p->add_option("--resume", o->resume, "Continue the study in this directory (finished runs are kept)")
             ->check(CLI::ExistingDirectory);

@@ -67,16 +67,12 @@ void die_with_parent() {
       std::_Exit(1);  // orphaned before the link was made
     }
   }
-  setenv("TAUGAIT_PARENT_PID", std::to_string(getpid()).c_str(), 1);
+  // main() calls this before any thread exists, so no getenv() can race it.
+  setenv("TAUGAIT_PARENT_PID", std::to_string(getpid()).c_str(), 1);  // NOLINT(concurrency-mt-unsafe)
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  die_with_parent();
-  // Before any thread exists, so every thread inherits the blocked SIGINT/SIGTERM.
-  taugait::dds::Shutdown::install();
-
+// The command line built and parsed, and the command run.
+int run(int argc, char** argv) {
   CLI::App app{"taugait: Quadratot gait learning with NEAT, HyperNEAT and tau-HyperNEAT over DDS"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "taugait " + std::string(taugait::build_info::version()) + " (source commit " +
@@ -116,4 +112,20 @@ int main(int argc, char** argv) {
     return taugait::exit_status_of(e);
   }
   return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  die_with_parent();
+  // Before any thread exists, so every thread inherits the blocked SIGINT/SIGTERM.
+  taugait::dds::Shutdown::install();
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // building the command line itself failed (e.g. out of memory)
+    std::fprintf(stderr, "taugait: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "taugait: an unknown error\n");
+  }
+  return taugait::kExitFailure;
 }

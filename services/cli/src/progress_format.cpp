@@ -8,7 +8,7 @@
 namespace taugait::cli {
 
 std::string progress_bar(double fraction, int width) {
-  const int full = std::clamp(static_cast<int>(fraction * width + 0.5), 0, width);
+  const int full = static_cast<int>(std::clamp(std::lround(fraction * width), 0L, static_cast<long>(width)));
   return std::string(static_cast<std::size_t>(full), '#') + std::string(static_cast<std::size_t>(width - full), '-');
 }
 

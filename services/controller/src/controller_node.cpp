@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 #include <taugait/config/output_file.hpp>
@@ -158,7 +159,9 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   if (!o.csv.empty()) {
     if (std::filesystem::is_directory(o.csv)) throw std::runtime_error("--csv '" + o.csv + "' is a directory");
     csv.open(o.csv);
-    if (!csv) throw std::runtime_error("cannot write the joint signals to '" + o.csv + "': " + std::strerror(errno));
+    if (!csv)
+      throw std::runtime_error("cannot write the joint signals to '" + o.csv +
+                               "': " + std::generic_category().message(errno));
   }
   // And the result file's directory is checked before the trial, for the same reason.
   if (!o.result_file.empty()) {

@@ -25,7 +25,7 @@ dds::ReaderOptions reader_role(dds::ReaderOptions r, Loop loop) {
 
 DdsRobot::DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options, Loop loop)
     : commands_(participant, msg::kJointCommandTopic, writer_role(loop)),
-      states_(participant, msg::kJointStateTopic, reader_role(state_options, loop)),
+      states_(participant, msg::kJointStateTopic, reader_role(std::move(state_options), loop)),
       odometry_(participant, msg::kOdometryTopic, reader_role({}, loop)),
       source_(std::move(source)) {
   states_.data_condition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());

@@ -81,6 +81,7 @@ std::vector<TopicSummary> DiscoveryGraph::topics() const {
     ++t.readers;
   }
   std::vector<TopicSummary> out;
+  out.reserve(by_name.size());
   for (auto& [n, t] : by_name) out.push_back(std::move(t));
   return out;
 }

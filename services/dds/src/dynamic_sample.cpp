@@ -23,7 +23,7 @@ namespace ft = eprosima::fastrtps::types;
 
 namespace {
 
-std::optional<DynamicTopicType> wrap(const std::string& wire_name, ft::DynamicType_ptr type) {
+std::optional<DynamicTopicType> wrap(const std::string& wire_name, const ft::DynamicType_ptr& type) {
   if (!type) return std::nullopt;
   DynamicTopicType t{wire_name, type, eprosima::fastdds::dds::TypeSupport(new ft::DynamicPubSubType(type))};
   t.support->setName(wire_name.c_str());  // the dynamic type may carry the IDL name instead
@@ -281,7 +281,7 @@ template <class T>
 T scalar(const YAML::Node& n, const std::string& path, const char* expected) {
   if (!n.IsScalar()) fail(path, std::string("expected ") + expected);
   if constexpr (std::is_floating_point_v<T>) {
-    const std::string s = n.Scalar();
+    const std::string& s = n.Scalar();
     if (s == "nan" || s == "NaN") return std::numeric_limits<T>::quiet_NaN();
     if (s == "inf" || s == "Infinity") return std::numeric_limits<T>::infinity();
     if (s == "-inf" || s == "-Infinity") return -std::numeric_limits<T>::infinity();

@@ -94,7 +94,7 @@ rtps::TransportInterface* GuardedDescriptor::create_transport() const {
 
 }  // namespace
 
-void guard_transports(eprosima::fastdds::dds::DomainParticipantQos& qos, std::shared_ptr<RtpsGuard> guard) {
+void guard_transports(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::shared_ptr<RtpsGuard>& guard) {
   auto& transport = qos.transport();
   if (transport.use_builtin_transports) {
     transport.user_transports.push_back(std::make_shared<rtps::UDPv4TransportDescriptor>());

@@ -12,6 +12,6 @@ namespace taugait::dds {
 
 // Puts `guard` in front of every transport of `qos` (Fast DDS's builtin UDPv4 and shared memory
 // made explicit first, when the profile uses them).
-void guard_transports(eprosima::fastdds::dds::DomainParticipantQos& qos, std::shared_ptr<RtpsGuard> guard);
+void guard_transports(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::shared_ptr<RtpsGuard>& guard);
 
 }  // namespace taugait::dds

@@ -76,11 +76,10 @@ fdds::Topic& Participant::topic(std::string_view name, const fdds::TypeSupport& 
     return *it->second;
   }
   if (participant_->find_type(type.get_type_name()).empty()) {
-    fdds::TypeSupport copy(type);
     // The type object stays on (taugait's tools build readers from it); the XTypes 1.3 type
     // information is the per-process choice of DdsOptions::type_information.
-    copy->auto_fill_type_information(options_.type_information);
-    if (copy.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    type->auto_fill_type_information(options_.type_information);
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw DdsError("cannot register type " + type.get_type_name());
     }
   }

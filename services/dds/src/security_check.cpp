@@ -156,7 +156,7 @@ std::optional<std::int64_t> epoch_seconds(const char* text) {
   if (rest.size() >= 6 && (rest[0] == '+' || rest[0] == '-')) {
     int oh = 0, om = 0;
     if (std::sscanf(rest.data() + 1, "%2d:%2d", &oh, &om) == 2)
-      offset = (rest[0] == '+' ? 1 : -1) * (oh * 3600 + om * 60);
+      offset = (rest[0] == '+' ? 1 : -1) * (std::int64_t{oh} * 3600 + std::int64_t{om} * 60);
   }
   // Days from civil (proleptic Gregorian), H. Hinnant's algorithm.
   y -= mo <= 2;
@@ -165,7 +165,7 @@ std::optional<std::int64_t> epoch_seconds(const char* text) {
   const unsigned doy = (153 * static_cast<unsigned>(mo + (mo > 2 ? -3 : 9)) + 2) / 5 + static_cast<unsigned>(d) - 1;
   const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
   const std::int64_t days = era * 146097 + static_cast<std::int64_t>(doe) - 719468;
-  return days * 86400 + h * 3600 + mi * 60 + sec - offset;
+  return days * 86400 + std::int64_t{h} * 3600 + std::int64_t{mi} * 60 + sec - offset;
 }
 
 // What the governance requires that the guard and Fast DDS 2.9.1 can enforce, and whether it

@@ -244,7 +244,7 @@ std::vector<Dispatch> Dispatcher::tick(Time now) {
       continue;
     }
     spdlog::warn("request {} to {} unanswered for {:.1f} s: sent again; {} gets no requests until it answers", f->first,
-                 f->second.worker, timeout.count() / 1000.0, f->second.worker);
+                 f->second.worker, std::chrono::duration<double>(timeout).count(), f->second.worker);
     struck_.insert(f->second.worker);
     queue_.push_front(f->second.index);
     ++counters_.redispatched;

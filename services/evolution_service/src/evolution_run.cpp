@@ -1,5 +1,6 @@
 #include <taugait/evolution_service/evolution_run.hpp>
 
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -63,10 +64,7 @@ RunSession this_session(std::string setup_fingerprint) {
   s.commit = std::string(build_info::commit());
   s.build_type = std::string(build_info::build_type());
   s.setup_fingerprint = std::move(setup_fingerprint);
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  s.started = stamp;
+  s.started = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
   return s;
 }
 }  // namespace
@@ -155,6 +153,7 @@ GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, 
   const std::uint32_t g = r.generation;
   // Every outcome read as a score first: one from another evaluator stops the run before anything is written.
   std::vector<gait::Score> scores;
+  scores.reserve(outcomes.size());
   for (const ev::Outcome& out : outcomes) scores.push_back(gait::score_of(out));
   std::vector<double> f, fd, fm, dist;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +14,7 @@
 #include <ctime>
 #include <fstream>
 #include <random>
+#include <system_error>
 
 #include <taugait/config/field_reader.hpp>
 #include <taugait/config/input_file.hpp>
@@ -185,10 +187,7 @@ std::string new_run_id(const fs::path& dir) {
 }
 
 std::string default_run_directory(const std::string& method, std::uint64_t seed) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return fmt::format("runs/{}-{}-s{}", stamp, method, seed);
+  return fmt::format("runs/{:%Y%m%d-%H%M%S}-{}-s{}", fmt::localtime(std::time(nullptr)), method, seed);
 }
 
 void check_new_run_directory(const fs::path& dir) {
@@ -226,9 +225,9 @@ RunDirectoryLock::RunDirectoryLock(const fs::path& dir, const std::string& file,
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd_ < 0) {
     const int err = errno;
-    throw ev::InvalidInput(
-        "cannot open '" + path.string() +
-        "': " + (err == ELOOP ? std::string("it is a symbolic link, which a run never makes") : std::strerror(err)));
+    throw ev::InvalidInput("cannot open '" + path.string() + "': " +
+                           (err == ELOOP ? std::string("it is a symbolic link, which a run never makes")
+                                         : std::generic_category().message(err)));
   }
   if (struct stat st{}; ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd_);
@@ -241,7 +240,7 @@ RunDirectoryLock::RunDirectoryLock(const fs::path& dir, const std::string& file,
     fd_ = -1;
     if (err == EWOULDBLOCK)
       throw ev::InvalidInput("'" + dir.string() + "' is in use by " + holder_of(path) + " (" + holder_does + ")");
-    throw ev::InvalidInput("cannot lock '" + path.string() + "': " + std::strerror(err));
+    throw ev::InvalidInput("cannot lock '" + path.string() + "': " + std::generic_category().message(err));
   }
   // Who holds it, for the next one's message; the lock, not this text, is what excludes.
   const std::string pid = std::to_string(::getpid()) + "\n";

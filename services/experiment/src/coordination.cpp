@@ -117,7 +117,8 @@ Coordination measure_coordination(const std::vector<std::vector<double>>& legs, 
       lag_sum += lag;
     }
   }
-  c.mean_pair_lag = lag_sum / static_cast<double>(moving * (moving - 1) / 2);
+  const auto pairs = moving * (moving - 1) / 2;  // exact: one of two consecutive numbers is even
+  c.mean_pair_lag = lag_sum / static_cast<double>(pairs);
   c.synchrony = std::abs(order) / amplitude_sum;
   c.valid = true;
   return c;

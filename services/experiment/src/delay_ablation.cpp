@@ -215,7 +215,7 @@ fs::path write_ablation_report(const fs::path& dir, const StudyAblation& a) {
     for (std::size_t i = 0; i < a.left_out.size(); ++i) md << (i ? "; " : "") << a.left_out[i];
     md << ".\n";
   }
-  const fs::path out = dir / "ablation" / "report.md";
+  fs::path out = dir / "ablation" / "report.md";
   ev::write_file_atomically(out, md.str());
   return out;
 }

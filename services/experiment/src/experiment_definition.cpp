@@ -118,8 +118,7 @@ std::vector<std::string> known_experiments(const std::string& config_dir) {
 fs::path find_experiment(const std::string& name_or_file, const std::string& config_dir) {
   const bool is_file =
       name_or_file.find('/') != std::string::npos || (name_or_file.size() > 5 && name_or_file.ends_with(".yaml"));
-  const fs::path file =
-      is_file ? fs::path(name_or_file) : fs::path(config_dir) / "experiments" / (name_or_file + ".yaml");
+  fs::path file = is_file ? fs::path(name_or_file) : fs::path(config_dir) / "experiments" / (name_or_file + ".yaml");
   if (fs::is_regular_file(file)) return file;
   std::string known;
   for (const auto& n : known_experiments(config_dir)) known += (known.empty() ? "" : ", ") + n;
@@ -131,7 +130,7 @@ fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file
                              const fs::path& out, const fs::path& neat_file) {
   const fs::path base(base_config_dir);
   const std::string where = "experiment '" + e.name + "' (" + file.string() + ")";
-  auto write = [&](const std::string& key, const std::string& relative, fs::path from = {}) {
+  auto write = [&](const std::string& key, const std::string& relative, const fs::path& from = {}) {
     const std::string text = read_all(from.empty() ? base / relative : from);
     fs::create_directories((out / relative).parent_path());
     auto it = e.overrides.find(key);

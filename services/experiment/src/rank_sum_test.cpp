@@ -91,7 +91,8 @@ RankSumTest mann_whitney_u(const std::vector<double>& a, const std::vector<doubl
     }
     t.p_two_sided = static_cast<double>(extreme / total);
   } else {
-    const double variance = n1 * n2 / 12 * ((n + 1) - tie_term / (static_cast<double>(n) * (n - 1)));
+    const double variance =
+        n1 * n2 / 12 * (static_cast<double>(n + 1) - tie_term / (static_cast<double>(n) * static_cast<double>(n - 1)));
     if (variance <= 0) {
       t.p_two_sided = 1;
     } else {

@@ -355,6 +355,7 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       sum += measure(g), ++n;
     }
     std::vector<double> v;
+    v.reserve(by_run.size());
     for (const auto& [run, s] : by_run) v.push_back(s.first / s.second);
     return v;
   };
@@ -455,7 +456,7 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
   md << "\nThe emulated changes are small against a real robot's (no backlash, no sensor noise, no cable "
         "drag): a gait that loses much here will not walk on the Quadratot; one that keeps its F here may still "
         "fail there.\n";
-  const fs::path file = dir / "robustness" / "report.md";
+  fs::path file = dir / "robustness" / "report.md";
   ev::write_file_atomically(file, md.str());
   return file;
 }

@@ -602,7 +602,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   write_coordination_test(r);
   write_differences(r);
   write_files_list(r);
-  const fs::path file = dir / "report.md";
+  fs::path file = dir / "report.md";
   evolution::write_file_atomically(file, r.md.str());
   return file;
 }

@@ -42,7 +42,7 @@ void serve(const ViewOptions& o, std::chrono::milliseconds period, const std::fu
 }  // namespace
 
 std::string read_urdf(const std::string& path) {
-  const std::string text =
+  std::string text =
       config::read_input_file_or_throw<std::invalid_argument>(path, config::kMaxConfigBytes, "the view's URDF");
   if (text.find("<robot") == std::string::npos)
     throw std::invalid_argument(path + " is not a URDF (no <robot> element)");

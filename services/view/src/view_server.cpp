@@ -237,7 +237,7 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
     ++counters->requests;
     spdlog::debug("view: {} {} -> {}", req.method, req.path, res.status);
   });
-  server.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+  server.set_exception_handler([](const httplib::Request& req, httplib::Response& res, const std::exception_ptr& ep) {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(ep);

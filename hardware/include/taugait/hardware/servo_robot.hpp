@@ -69,7 +69,7 @@ class ServoRobot : public robot::Robot {
   // The usual buses: AX-12A on Protocol 1.0, the X series on Protocol 2.0 (`config` must name
   // servos of that protocol).
   ServoRobot(Ax12Bus& bus, HardwareConfig config, Now now = &Clock::now);
-  ServoRobot(Protocol2Bus& bus, HardwareConfig config, Now now = &Clock::now);
+  ServoRobot(Protocol2Bus& bus, const HardwareConfig& config, Now now = &Clock::now);
   static void real_sleep(std::chrono::microseconds d) { std::this_thread::sleep_for(d); }
   StartReport start(const Sleep& sleep = &real_sleep);
   void write(const robot::JointTargets& targets) override;

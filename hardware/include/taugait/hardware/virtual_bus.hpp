@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -45,7 +46,7 @@ class VirtualServo {
   void place(double position_units, unsigned goal_units);
   void set_temperature(double celsius) { temperature_ = celsius; }
   void set_voltage(double volts) {
-    table_[ax12_address::present_voltage] = static_cast<std::uint8_t>(volts * 10 + 0.5);
+    table_[ax12_address::present_voltage] = static_cast<std::uint8_t>(std::lround(volts * 10));
   }
   // Bytes written into the EEPROM area (addresses < 24), the wear that matters.
   std::size_t eeprom_bytes_written() const { return eeprom_bytes_written_; }
@@ -75,7 +76,7 @@ struct Faults {
 
 class VirtualBus {
  public:
-  explicit VirtualBus(std::vector<std::uint8_t> ids = {0, 1, 2, 3, 4, 5, 6, 7, 8}, std::uint64_t seed = 1);
+  explicit VirtualBus(const std::vector<std::uint8_t>& ids = {0, 1, 2, 3, 4, 5, 6, 7, 8}, std::uint64_t seed = 1);
   // Bytes from the master in; the servos' replies out.
   protocol1::Bytes receive(std::span<const std::uint8_t> bytes);
   void advance(double dt);

@@ -75,8 +75,8 @@ class VirtualXServo {
 
 class VirtualXBus {
  public:
-  explicit VirtualXBus(const robot::ServoModel& model, std::vector<std::uint8_t> ids = {0, 1, 2, 3, 4, 5, 6, 7, 8},
-                       std::uint64_t seed = 1);
+  explicit VirtualXBus(const robot::ServoModel& model,
+                       const std::vector<std::uint8_t>& ids = {0, 1, 2, 3, 4, 5, 6, 7, 8}, std::uint64_t seed = 1);
   // Bytes from the master in; the servos' replies out (Sync Read and Bulk Read: in the order the
   // instruction lists the ids; a silent servo leaves a gap, the others still answer).
   protocol2::Bytes receive(std::span<const std::uint8_t> bytes);

@@ -181,7 +181,9 @@ inline const ServoModel& servo_model(std::string_view name) {
 inline int ServoModel::position_count(double rad) const {
   const double c = centre_count + rad * counts_per_rad;
   if (!(c > 0)) return 0;  // NaN too: callers refuse it, but a cast of NaN is undefined
-  return c >= max_count ? max_count : static_cast<int>(c + 0.5);
+  // c > 0, so adding 0.5 and truncating rounds half up; std::lround would differ only at 0.5 minus
+  // an ulp, but every committed trial was computed this way and must replay bit for bit.
+  return c >= max_count ? max_count : static_cast<int>(c + 0.5);  // NOLINT(bugprone-incorrect-roundings)
 }
 
 }  // namespace taugait::robot
