@@ -1,5 +1,5 @@
-wall_seconds: 23233.505854194002
-evaluations: 386500
+wall_seconds: 24900.262493487
+evaluations: 446800
 workers: 2
 parallel_runs: 2
 cores: 2

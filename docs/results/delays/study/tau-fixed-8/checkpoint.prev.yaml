@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 39
+generation: 99
 inputs: 5
 outputs: 4
 config: |
@@ -48,17 +48,153 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 3069472234651841737 380023995025224879 10947079287679036128 8421982514900580491 16140711993876851841 4083990759529332760 12935157780878876812 2454761993828695657 13156200349650659392 12126517160150641878 9192442125579946462 13197117188271825495 5126519322996857404 4622509373870011147 7804193627842404882 6137722232647429297 49688204419033949 3083846565505151858 10338365741261901980 8840735202814875016 11219263163905250759 9937799970821894099 14567079004524585324 13007860861041881457 2397626612846550698 17367642275499408542 17997301558645009395 14491464879076652115 5459591530931148571 1895067386198025402 4742898519833666061 3582289157282512819 483056400012729795 5241367042313978911 8531356879862810280 12950755373320847714 1869319666276249782 6292215330728708940 6150458524204911781 5988778743413022661 5706945558809873430 14390304917536248444 3094659258776899458 14415150510539876026 284069412583674535 12949770001041882300 10401087948757678162 17694254615483855405 9388187605269778280 5249158281141336391 5467437817233157693 10464091333141008709 17639884907188344828 10513946095251167048 3862945513615917686 13790858710963464959 7730691860475115255 8874951320296205869 15647035306850513194 17867887688088669706 12167546511479828234 12273876791912387469 4223328265920079109 10370133655453252607 11693037990616372617 13981401518644171034 1825064979160931454 14667984779374355205 12741516919137744993 3911174959443076070 7596975758332979253 17408990708331331103 12056200321526105316 6045447090423355515 6726853493847317827 423040526866784571 10135855360415367284 3662341797074192734 1992802698106444350 6124654385886341116 8990911868294692263 11241293573036478414 17234664831664396770 8734099511127837547 2447000629639719035 16822965299611106799 6040540992853981308 3761311944442736324 9754625318328753198 18398748009780213563 17033743038117123156 8133721194473377597 7999540329821271159 5165005536465873342 477881680541177075 11318846985463480771 975184296262270485 6631132292399156750 12500205296754652297 1991524299264790207 1945438133168710901 11398216895105646041 8219649285769416753 17012143723561313935 13476763608728832940 13577883529509582863 9011448004260261031 2216265512910231745 10373840280157970428 15336492388165404209 4434785411539647548 34815912454043822 1404707943169981028 7321061831193380650 6525356683759998809 14845678406226297479 15899414852952761053 2935604509486136382 1292969301991289235 14155110717852622999 8836934787622656457 18276330961655678724 13599620492106803333 1924833169690637192 11290981409443426985 11183175539239262818 10626783354364786142 2318852544269812857 6445241657688309362 13695398732300415766 8975002061888659231 10842861776727546323 8152433222478798149 8887315727661444565 16634000327507840532 4953126661989367310 6752215272277427615 5363160129714618267 17589296186099883936 3353118090206313736 10556816334046381480 2782143510518455356 319623015393658472 17579711022917266764 1429368482285730524 13229684445918191303 6266252587728737331 17143313806297300347 4386777940281723825 3148901558157939966 10907697260996649724 18098778226138682426 9380216484997835452 2177737704626457686 4678338523985310502 9424579766019604799 13835293809389002776 11923550169588436456 13102655380112640318 2642686774944210225 14658027812027850459 14054833515626461882 10868813709259419246 12966774393472162017 10562004166375424230 9922489928975016067 16857187587048043672 7959410005036942957 1104313580127966854 10094792379790490902 11275235039665535712 3548685831618901166 11433440325966490401 3544389227501294749 1659154466274181996 18257865897936837261 2448810946304774227 675236801769250515 4838415280428021766 16103902259254366388 18267909764212760895 3470485266282515411 15487206630668828370 14951752180580160441 3093498106582420385 1816271070857811792 7427115672063813767 6160451519760715212 2049431774255254759 15618424367152371818 12750886826916216341 8309953994285523697 1372530364610639610 4645991245364328531 13087903024904341625 17268025307971013139 10572480509870765601 4317918218693815356 1155445665842420824 13295762650052832711 11738962821027599632 10932320825982014527 1694571772735041324 12363759955777539137 5583552807065780084 232159441556371218 2646794766564508828 8189765745498444673 8953592959171719421 2486214738989438954 4082951493402605680 10985344321255199909 17187047762585628395 14583205024431547199 7188256706110217713 17242422986301326331 16644824630354281350 14881796356145533929 5257117393763665219 12798431079092766136 1227811937314309131 927993552060828461 5956609787979966198 830579989401104402 15376010366258723999 17445384839478411801 13888985053189095019 11639667748579698436 1150846537433173016 6766725675214978626 8270911273986471784 9003911556379819425 13681446520508643631 11283294134596259722 4104802341315786255 15422114407130551358 511286897591928709 424475020779755788 5504888415824131283 7032342363389707045 16034025275011788511 12820517277502607113 10729247245580638567 14922367777786447044 17731594919769281228 4676022080849301739 2417302729959751473 9870653349940345540 6728057665940002974 3195909937007544264 8667300075385266369 7832946605769139906 6144740119928755749 8554401701330324238 1928860537495149438 15367452742914372883 12403161185547945522 7311833151832124313 12806891337526973530 15249899384337745508 4947007934072135122 13643150189602663328 14009806388599126417 7784088812553475488 523541818393537519 16600702854778173478 26025411883129955 4122933171219269474 1669512380884912682 11418150650849647608 4199801309957316945 9936146359955740006 10285548653638557027 5492326552830209274 7605882487047741485 13642434843728060775 12053503709291079041 1100923271178073110 1678906458404751645 13955171902291162406 2166628764929012088 340344936613125559 3796630824025808725 6060276979804379573 3228973534433193922 17229438211250909944 12294952683539795686 14784875632269923080 11038514026075120558 10897309477491085519 395934217471296679 3311914053653593410 2839237090302657683 13401542275830615470 1848958475618453982 2639830549906760181 9109751694467654277 1609432229089792359 4064246978394835711 10682776859540336533 802794611767630508 5788139650999507021 17265065314427003490 1339874618822795730 18210690737687693164 4509279392163824688 1874074337946656896 15028504282245504407 14609256911949761006 13946153096619496954 17789321788904545902 3008444555325645490 244
-next_genome_id: 4000
-next_species_id: 52
+rng: 2821357335298523421 4975999478952218917 16609331337451950105 11829598038009507725 13466629167662202817 1933868470834510229 16638830784404285657 6926512612856920113 14962898306450509115 12626368276179682831 1004530359399503879 16908506650774994056 16593465394360506252 5381499198394672724 6960217009057086338 13624285685215515841 18230610963236138427 11879494883581206992 7922080478747808414 9134397228271506807 10013439264427119251 11155892990256245669 7958575805516987132 5536857392629613478 6115848190580974576 7049605672852192587 17921646407710911759 10591132909017822254 3398284310730563786 3400761328748250639 14412747265791759316 7287462321373116151 4221472366994553479 14936317593729136142 15989626769972999490 14675986410814713096 3002127744511025670 3748686682932831221 15091601088128590872 5346796172033893670 13373734992268135276 11509506691156179921 2864123625241495816 1998696980591078542 756829094457256063 1129392477518007668 10991445600196714395 6838890809299762902 475959283109570059 293840761316575183 4761560156935766028 11858328334787611616 12039834059969650286 9733125201580577467 104236229994028076 11787585097421803568 287794621452675042 7236273930697057400 639192159277456048 14092651335746473593 7152221461358260841 12574286304559759065 15420242385023194162 14020322714714513449 846312435008149984 7044956733099659224 7216686803814383195 3128114676502085582 16132372779632953030 15826897345272122874 15504264705005097972 3422214978324764413 17140564652672273596 3490318910178462002 7805057927220056712 13893817366054065198 9368909163467003753 5692402009772231462 3350212530698055761 7969181778277943145 238347576212227266 3597353542203102933 18267703525144584212 17470544201844234158 15552137439895683199 6108423518548299012 3164435102623579071 6640907916154664077 7162450155674185480 11662400643284253563 11580365757722826702 15556225140045800336 7252413580799219465 3746809907820953468 9691606506993406600 4057955497732376151 6008239951117111522 11658227819930089601 4883226743701608759 7969428477348464890 13625644322619682903 11504797556121044472 14310269434587639728 8108893097079900873 11373475997335275243 13285043294509616134 6054741947076748401 6429697670465316040 4178407006486982070 12768269575452106030 17425290596373654053 13127837518997830911 14770332891036000875 14170174009438293103 6764739730760808043 5495873805216522005 7384217588560099905 8058795948038159487 12489159568425061907 15097510607244355087 944075722532174850 13155586461699267649 12962895726392231433 7823303062067103169 13017484878938455433 12210390389844897608 6948246979554450019 4925580930381446287 16696877348377508258 6117656815698144320 12268734325016763712 1445143478930047194 1070511257929813960 7994623500237398283 17062714932544796698 11479039936396291372 17154295057067947429 7221594805585496749 11970628437437942765 1315721745201296745 16838237674187705792 4357086314242994749 5493012840759226789 11097122660639589317 16506613469082923921 4023046592392372571 6931423746101068607 18101820001394942441 1794723289776806989 11828858004440697882 10625102687514066713 12643148434197553865 17584823861699902540 17123046886512985635 6479679169254735507 5829753724609894470 9524561795362351288 959883371226745644 10122732492569804774 2942768756470677630 7809825432052635258 5302274014685082679 15790011060121567976 5058660315781278169 2922164158510490907 3978370818191250177 10079451437291839592 1763946715735082570 4696744580064304662 18426322166520154834 16429682375275915028 1336511605822508800 1441321045026014555 13892098301536911026 3622413447765524800 7468346982398191204 1501996511489180436 6426807444168097214 15985904859312748106 405754960699832240 1713533315777781276 2035455317861309648 8480911173484281417 1523972613126651825 7444143709015874867 180474369754888160 12108643989100783998 17247046725529098710 12044756699351204949 9419979979496090330 6332542364373890207 353316932048242464 5414924184319568966 9300499095550498440 17706927485363036271 6619804720134676538 14077582903661503700 4271617924680613708 15141450014069596445 16328444183746391746 2962961104088674470 16284819525668826585 7343448439400730403 8403508653472273393 1402761519315370914 10803328381758614462 16398313144825125592 3796658723315472535 18122427445471880838 5033357282924095654 9987067414910349667 17728561195769033123 14010107993329558333 13216845683629832569 13694656073291167584 7438286994594455013 12290999320717102591 17157472682206529621 6507782713039273555 12570753203605839840 9933955607691262524 10263572148172368494 18327171701817071160 13631354346686174428 2187746297297840600 845577369648344176 12634868071747671357 11368286375038668390 17881663654678679227 11601976749555716239 968368836380111911 13298665981015506311 16101739923399616770 18119264297723280218 15100049054202428170 1134333908439205175 14786180881038151815 8942747074538568406 149949997548143831 9411869615934534612 14314509769390804766 16831906893213642891 1121185966242818551 2570080419905444649 16570223677298076992 15437115497225554851 12818608789513806027 15636019892533677356 11279488324860433478 5355496325136955532 2265866181591709500 7430607254783713662 11532511995172438187 3778962277609160503 9028629597849096688 10975877374476265149 8158768202309548525 15678255915964590935 15804040228222994924 10484551924610533913 15297610045123468594 14059546597315675276 12381122595391337244 7454976679763803510 14544897323839080612 908185777122264434 3138607697243048518 7311519010440994398 10688381425803167152 737621293460784714 3392561973396342129 13998687310545644032 4613258750050410576 3839300326716090249 16131289501402324274 18103195206500723151 4571636833818631858 12041876940463219646 16111859766762313856 9513432563327890966 17382869861591354541 15692985171001644936 5113963585714422425 17453034733089005869 16264092420972613191 13160063827070496898 2862410142544653497 10328846082811493145 17744291361441506878 13739250358024564638 745994525955075583 7704607817237647864 9447366944004213864 13320711847488882014 8615488657268864909 6758500557114597030 14936037517563866508 4313525609925235568 17559752014452186929 1616051625696404153 443849086490135177 2546308370227950879 7822840419630378309 14146340361859130640 16697820111854016251 12407883530827402833 6844239299120287621 16276476522431206496 7559744271282447230 10211335052088775984 6034888673408679124 9531338240035954977 265
+next_genome_id: 10000
+next_species_id: 147
 threshold: 6
 innovations:
-  next_node: 11
-  next_innovation: 24
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 10, 22], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 9, 20], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [9, 5, 21], [10, 5, 23]]
-  splits: [[0, 5, 10], [1, 5, 9]]
+  next_node: 14
+  next_innovation: 30
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 10, 22], [0, 13, 28], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 9, 20], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 12, 26], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 11, 24], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [9, 5, 21], [10, 5, 23], [11, 6, 25], [12, 8, 27], [13, 7, 29]]
+  splits: [[0, 5, 10], [0, 7, 13], [1, 5, 9], [2, 8, 12], [3, 6, 11]]
 genomes:
-  - id: 3900
+  - id: 9900
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.3900807193944458, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5729617193967083, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.961969609807866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9761636925597672, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.673391515616509, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4645528740881117, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8995851641964965, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5658165653433165, enabled: true}
+  - id: 9901
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.639437853567193, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.761177340486542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8188189880385905, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.083178427006258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2825559546340909, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2697068778483143, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5858822313692956, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.09678673304679308, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6007561491799944, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.055102431093076415, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.016689814293125216, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.1030217347957645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.46508205193012064, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.6061066616898159, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5062261782912342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5271898130651381, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.41065133380333935, enabled: true}
+  - id: 9902
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0565828268399953, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8188189880385905, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.36504139537233693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.961969609807866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9761636925597672, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7485695231121925, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6007561491799944, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.05829429150207899, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.673391515616509, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.8076633730245806, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4645528740881117, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8995851641964965, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8736864871349077, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.41065133380333935, enabled: true}
+  - id: 9903
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.884375470277263, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8188189880385905, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.36504139537233693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9431364933648676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4980278010255696, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9626468787839679, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.7170384031561385, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12379530650196077, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.016689814293125216, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7728385598343653, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.7870197827721193, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3997375876322853, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0521242647322335, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.41065133380333935, enabled: true}
+  - id: 9904
     inputs: 5
     outputs: 4
     nodes:
@@ -73,94 +209,26 @@ genomes:
       - {id: 8, kind: output, activation: cosine}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.3900807193944458, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.104789831624603, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5729617193967083, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4228271169236981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2655433586822804, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3579791359305307, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.576584587023418, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9761636925597672, enabled: true}
       - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
       - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1731497485379097, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.673391515616509, enabled: true}
       - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3321614117262515, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4645528740881117, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8995851641964965, enabled: true}
       - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3901
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.636849233690884, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7704313216462716, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.203918459733194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.180303725790836, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9342061830023668, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5223105880728778, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.7300441203073673, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.9366902663043857, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3902
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7365958170368327, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7704313216462716, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2225920940787356, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0500473720364543, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.11930137982340278, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.071289896836941, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.3244432413332034, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09394688677833463, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3903
+      - {innovation: 19, source: 4, target: 8, weight: -0.5658165653433165, enabled: true}
+  - id: 9905
     inputs: 5
     outputs: 4
     nodes:
@@ -169,168 +237,66 @@ genomes:
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3577149711823371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8326062890672221, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.5006273526560703, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.246487888367797, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2655433586822804, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5714749744258496, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4735563799439084, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24478201214673737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6443635192343835, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.27756953783321237, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3904
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.253976755224929, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.68672993557588, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7704313216462716, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.203918459733194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.180303725790836, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5166649189751329, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4353210564895744, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.27823871671415323, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3321614117262515, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6218483715624091, enabled: true}
-  - id: 3905
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6125744795934787, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6902868152593833, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.3900807193944458, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6674942890306401, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5729617193967083, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7704313216462716, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.203918459733194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2501355674725927, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.5463218330941197, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.961969609807866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4112335737009365, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
       - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2812963138630393, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8735145359342283, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9951629343113269, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04305317841805112, enabled: true}
-  - id: 3906
+      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.673391515616509, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4645528740881117, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8995851641964965, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9317263490361545, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5658165653433165, enabled: true}
+  - id: 9906
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.719262481650782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.925602313661608, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.13238101842003647, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.39223802176167677, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2655433586822804, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.583472687115714, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0405001571024162, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.27823871671415323, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.1936328467837702, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.325996523488254, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.23266290440150916, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.36346847057694087, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6218483715624091, enabled: true}
-  - id: 3907
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3694695413051545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.253976755224929, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.098474992926457, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3339635677200963, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8978152621953611, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.207116885295641, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6612926541977693, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5889631329687331, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5729617193967083, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2697068778483143, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48424618296503696, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
       - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4629757753123904, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.34624413943783616, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1661113108803312, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.23266290440150916, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.382259940741616, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.31195099438667195, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.673391515616509, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4645528740881117, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5324582741276052, enabled: true}
       - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6218483715624091, enabled: true}
-  - id: 3908
+      - {innovation: 19, source: 4, target: 8, weight: -0.41065133380333935, enabled: true}
+  - id: 9907
     inputs: 5
     outputs: 4
     nodes:
@@ -338,2277 +304,1325 @@ genomes:
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6053652948395213, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.059815020487704, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8188189880385905, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.36504139537233693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.5453934142053596, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48424618296503696, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6007561491799944, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.14823475751134305, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6708984639470764, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.1030217347957645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6289174177442798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.6061066616898159, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5062261782912342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9911600689187228, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0775968797018014, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.059815020487704, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1053269573565938, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8188189880385905, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.36504139537233693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2697068778483143, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48424618296503696, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6007561491799944, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12379530650196077, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.016689814293125216, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9124605777869377, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7444324761526501, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.8742770471739822, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5062261782912342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.41065133380333935, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5573040693489096, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.15598052066450796, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.3900807193944458, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7619026378568943, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.62091914385362, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4228271169236981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2655433586822804, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.050277962884636734, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2863732289914536, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7453436101999458, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8723526110770992, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9532009675618767, enabled: true}
       - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
       - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.1231221074183426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.1984269810591828, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5646797871304011, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.13494749398545913, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4645528740881117, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8995851641964965, enabled: true}
       - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3909
+      - {innovation: 19, source: 4, target: 8, weight: -0.5658165653433165, enabled: true}
+  - id: 9910
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4138762348762346, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1067998312208627, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7704313216462716, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.203918459733194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.180303725790836, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.059849105411633574, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3321614117262515, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.10802629312006157, enabled: true}
-  - id: 3910
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -0.9478650732681013, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.059815020487704, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4610985988601528, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5482246774887023, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6612926541977693, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9301454106980293, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8805015421177459, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.7559663196924715, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.325996523488254, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.23266290440150916, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6218483715624091, enabled: true}
-  - id: 3911
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8377857588516335, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9905759566334706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9512718981505071, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7387003345331047, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.7792232761756845, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.180303725790836, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.36504139537233693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0314426263271397, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2697068778483143, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48424618296503696, enabled: true}
       - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.23840041379435659, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.0016975325620536275, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3321614117262515, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7531600194673465, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.28932701561402163, enabled: true}
-  - id: 3912
+      - {innovation: 11, source: 1, target: 7, weight: 0.3767845433761112, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7124392480487357, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.016689814293125216, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.1030217347957645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3706595486218416, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.6061066616898159, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3340141344969969, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.41065133380333935, enabled: true}
+  - id: 9911
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3425074029021316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09733847903499648, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2572221514641602, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.12368686545258334, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9711257915672697, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2697068778483143, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48424618296503696, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.47457932777280665, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12152087816392698, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.016689814293125216, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.202291152764051, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8831044482195203, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.6061066616898159, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5062261782912342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.79213325021224, enabled: true}
+  - id: 9912
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6885511411364758, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.112979896799625, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.253976755224929, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.8399830882846488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.203918459733194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8805015421177459, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9201292772313803, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.325996523488254, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3321614117262515, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7925955559325667, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6218483715624091, enabled: true}
-  - id: 3913
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9565504684557461, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.05379954295035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18278510640056878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.39081354751276376, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.109196455672817, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.7855529538584953, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3546138568655572, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 9913
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.238288345310999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.290665567030237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4228271169236981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6612926541977693, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.21224167312196252, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.4368260532678478, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.27823871671415323, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6959284376529715, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.325996523488254, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.14974023747583787, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.382259940741616, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1388308752798548, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3914
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2852211441401187, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0274012698592496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0608372408490596, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7704313216462716, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.203918459733194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7592536689300255, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7886705070033854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4025649337935735, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.203878945095874, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5058012275162089, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.283408614102174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44946619902546003, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3321614117262515, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4091181847313638, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.36626888199786956, enabled: true}
-  - id: 3915
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6251673175373632, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.5295862665344258, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.703614183184152, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5280411248314976, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5600800558316053, enabled: true}
-  - id: 3916
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2476376885000313, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1266867444019768, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.30221963719244094, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.054211517457206815, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.06052469416402295, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.33063760367746253, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5280411248314976, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5600800558316053, enabled: true}
-  - id: 3917
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1399389897389751, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.15023004622234548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6603028214886455, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2478006416285348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08293199116998284, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.682807822793345, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.02100580739182928, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4096882900116922, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4234988654720438, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2862573804200381, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.2765811187356535, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.914711262893376, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.411889592477382, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5352455360164834, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1438576847636455, enabled: true}
-  - id: 3918
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.15023004622234548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7560438889098586, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13593442113039567, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5602331742321204, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8450162055219888, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5995250039664195, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0756814860710229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4887561974156435, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4984632317177189, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6732606983905174, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2881010770118035, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.759753334989721, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.32146716507771556, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.537198418206327, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.056339630921062, enabled: true}
-  - id: 3919
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.033121911213947, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7560438889098586, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3218815983967677, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6076078685616287, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.2037319196209219, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4763470223526421, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.15596192938088846, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4887561974156435, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4984632317177189, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6898111338694253, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3902216634763229, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0744857123955631, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.707782246576226, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4075332466025998, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -3.068694483841367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5352455360164834, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1438576847636455, enabled: true}
-  - id: 3920
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5975156586146096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.686959392485564, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2478006416285348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9869858059512129, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9956845102811401, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6987436667395622, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.41898521210194895, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6665286067264224, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1026148246916474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7227340047647175, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3454766819728259, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7174185206363025, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.399278402620384, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5352455360164834, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.457704897836017, enabled: true}
-  - id: 3921
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5603333125075931, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13593442113039567, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1386371866077156, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.30221963719244094, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9442109872449507, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6636291292799326, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0614245690996813, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.8057937825062439, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.26601095815830467, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.294673659096421, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0419954961183906, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2161654254020595, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.457704897836017, enabled: true}
-  - id: 3922
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3311627016417864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5761084975811824, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8867493904093575, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2885679585521062, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4887561974156435, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7131114991911995, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1807467283584439, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.9048164243547683, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.009480571140365546, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.208377770706813, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8732064641304143, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -3.068694483841367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5600800558316053, enabled: true}
-  - id: 3923
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.599959795522035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.882898552689822, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.39081354751276376, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9014196709470448, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.06710341591631652, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.7855529538584953, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5510676598297928, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3546138568655572, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 9914
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.686959392485564, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2478006416285348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7378577155307366, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7428626371674103, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.30221963719244094, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6665286067264224, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6898111338694253, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9331701965538699, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.11605870451800065, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7174185206363025, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.399278402620384, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1438576847636455, enabled: true}
-  - id: 3924
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.15023004622234548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0414996591974632, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5517214521643301, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2802696719547921, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.143920634778465, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6146688691195973, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5307370790477892, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.2765811187356535, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.399278402620384, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.31469702310625824, enabled: true}
-  - id: 3925
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.686959392485564, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.4261249739546584, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.30314580955286163, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6251673175373632, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.5295862665344258, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.519415301339373, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.194062445080222, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.080651991995063, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.0165581951823492, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.850399137430563, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5352455360164834, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1438576847636455, enabled: true}
-  - id: 3926
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2151118756439616, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7174118925565071, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0302888056001374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.993004485452969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.18529107724180383, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8963256964716402, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5600800558316053, enabled: true}
-  - id: 3927
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.48928323610512936, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0511988221928945, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6251673175373632, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.5295862665344258, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.703614183184152, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5280411248314976, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5600800558316053, enabled: true}
-  - id: 3928
+      - {innovation: 0, source: 0, target: 5, weight: -1.400740693770091, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8916294557524505, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0819209943607941, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18278510640056878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9035240036435429, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5986283343096725, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.26557597968333013, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.80262705271081, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9806377538007403, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3546138568655572, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 9915
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2476376885000313, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3218815983967677, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47095920656481716, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5896066042003629, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.009715940692974545, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.243211331490232, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0246891483119343, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5695646994869474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.85679317486496, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23967678508170187, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4075332466025998, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2161654254020595, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6881488543946482, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.457704897836017, enabled: true}
-  - id: 3929
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.44063260172425917, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.09017146144179461, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8682572689806638, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7751534912551998, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.703614183184152, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.11341001023990427, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5280411248314976, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.537595825783572, enabled: true}
-  - id: 3930
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2679682281275366, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6362941280209911, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7428626371674103, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6826068574413242, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6847648222631662, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5900914238647312, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6665286067264224, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6290503837243029, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.26601095815830467, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.973263426004759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.32981730360367484, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5035271957350965, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8876029962388826, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.457704897836017, enabled: true}
-  - id: 3931
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8862898610756553, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.2398042850741111, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1612580695818258, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.343771844879113, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6455908862906067, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.02100580739182928, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9618313303321835, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5115132444460414, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.8861620951799596, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6310739611540102, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7174185206363025, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9903513412332987, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5352455360164834, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1438576847636455, enabled: true}
-  - id: 3932
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.01367574423391621, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7560438889098586, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44183050575492533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9161757163389623, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8319251673458687, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4887561974156435, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0246891483119343, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1807467283584439, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4583708850594574, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.7833577461972356, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4075332466025998, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2786881474077938, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1438576847636455, enabled: true}
-  - id: 3933
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1399389897389751, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7915176289085482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.686959392485564, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.343771844879113, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6455908862906067, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.558981614273288, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.02100580739182928, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4984632317177189, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5115132444460414, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.19411127183072474, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.703614183184152, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1654104645299046, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.147983930868984, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.399278402620384, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3245962002739716, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.0864345419897623, enabled: true}
-  - id: 3934
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2238126534932634, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5362400354192234, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5290904406756356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5478596784062251, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.300600418790492, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3152228335800098, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9391621736371087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3243627951144, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7717653175839536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2980931916193355, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6131541365571933, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6167053198774435, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.752563916931321, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1283337660816282, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1775530540997017, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9602995590121046, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26732066144374156, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3935
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.899428563616141, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5317290087134667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2303358600662442, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5419101149431282, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3104396296290804, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.08150060547052806, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.881001755279114, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.3289202546334216, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1178449364487704, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9620633480974641, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.482137555535402, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.704019568557148, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.32482134036511945, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4150911026050483, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.40073013883325576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1365616852151272, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.778025322872269, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.153269363123391, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3936
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.96053892766102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8651130442834298, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.28230620106599, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.37828345319359596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.2503961376352661, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.46992642836078446, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2327941575582608, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9916
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7506399549381448, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8231511548681825, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9186998121095227, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3557787063245592, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8652915839100712, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1314518728107239, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.2911623424117575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.152524044310229, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6388105062355853, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2628290237409021, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7653847662841078, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.704019568557148, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.36502635949583506, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.0031353880109037, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2013805675377845, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1365616852151272, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -3.1141913621224138, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.333352862599821, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3937
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7506399549381448, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8231511548681825, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3998388666146024, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5419101149431282, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3104396296290804, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.006284925522774, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.8186576982668727, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.3289202546334216, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1178449364487704, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2628290237409021, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.482137555535402, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.704019568557148, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7071175324219984, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.7965382888815604, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7381583167562329, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.588344889935038, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.778025322872269, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.153269363123391, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3938
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.8928826611826395, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8231511548681825, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5290904406756356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3557787063245592, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3104396296290804, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.006284925522774, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.8002019870271293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.3289202546334216, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6388105062355853, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2628290237409021, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.482137555535402, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.704019568557148, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.32482134036511945, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.0031353880109037, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2013805675377845, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1365616852151272, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -3.1141913621224138, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.153269363123391, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3939
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7506399549381448, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5362400354192234, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5290904406756356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3104396296290804, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.300600418790492, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.2911623424117575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9391621736371087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1178449364487704, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.4839309302677464, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.482137555535402, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2171151619518592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8505198495472119, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8397191948258804, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7356705161561705, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1775530540997017, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9602995590121046, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.4177690774401275, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3940
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2238126534932634, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.839823832140875, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5290904406756356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5478596784062251, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.089209313485781, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3152228335800098, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9391621736371087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3243627951144, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7717653175839536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2980931916193355, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6131541365571933, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6167053198774435, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.1923009336992867, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1283337660816282, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1775530540997017, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9602995590121046, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26732066144374156, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3941
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sine}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7506399549381448, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5362400354192234, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3998388666146024, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1578388171043702, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.33556738320375923, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.922577122896827, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.2911623424117575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.197023339172593, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7922343960585236, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7717653175839536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.482137555535402, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8020603049336917, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.32482134036511945, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.7965382888815604, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.06445586616760646, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.0616085270749345, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9602995590121046, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.24213454607147392, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6709220558379446, enabled: true}
-  - id: 3942
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7506399549381448, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8231511548681825, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3998388666146024, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5478596784062251, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.006284925522774, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.2911623424117575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9391621736371087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3243627951144, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7717653175839536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2980931916193355, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6131541365571933, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.32482134036511945, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.2354267324326056, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1283337660816282, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1775530540997017, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.778025322872269, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.13635576267969649, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 3943
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.0692731373917832, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8360841768044995, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5290904406756356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9505621605059384, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5478596784062251, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.300600418790492, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3152228335800098, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.963424528881673, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3243627951144, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7717653175839536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.5429628914914464, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7183036955858335, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.818266975205042, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.752563916931321, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1283337660816282, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1775530540997017, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.479266262034216, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26732066144374156, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9599292838696989, enabled: true}
-  - id: 3944
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17158685440552945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7219516324505468, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.29870745502743545, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0313780674367323, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7792354010613975, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6210350308533488, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4202021398026825, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2045882060337375, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5087481245242567, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5049762131341582, enabled: true}
-  - id: 3945
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0689198945542784, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7694407170564262, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4413638264303161, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.123720432811696, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.02786131755255583, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4406813358512189, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.8046777930848834, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.8200461961482999, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.526892582832859, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5165456111564826, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2172276244935047, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9917
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6363690056561067, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3626467319769995, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4406813358512189, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.2635230027116522, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.751204614822457, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.2148845626744986, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3143971293176866, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7219516324505468, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.360102616080519, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.1015366246680588, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1818550993405106, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9448954316854143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7792354010613975, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.4532176407250428, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4252750459920589, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.9431970852279752, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4202021398026825, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1314584103066183, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.05203689945805587, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7226854569981034, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5049762131341582, enabled: true}
-  - id: 3946
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.18852288264791672, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6144089835145436, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0754445844572087, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8958463525046102, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.904548148985223, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.171205484445594, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.124613257866992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.40233426980432796, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4066040866516953, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9825618387442363, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5360007357227863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.27754622578897703, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2295812339254488, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.022658590982605344, enabled: true}
-  - id: 3947
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9934052256949992, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2560875845471945, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7242212713715628, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.08884640335683525, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6555736119706557, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.39081354751276376, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3902991353587768, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.325230065231676, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.901304859781656, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2327941575582608, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6785285117476028, enabled: true}
+  - id: 9919
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17158685440552945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.443528365853987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.12724180568934676, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4653619654756194, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.4240088335848697, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9972774511604223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4349940976695159, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39613081111829374, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1455566472752334, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.2148508119478283, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.45199352342706156, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8019430067138045, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5776112479849045, enabled: true}
-  - id: 3948
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.351375276197936, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3143971293176866, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0154584816328076, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7633939190507415, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.1848889565221591, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0313780674367323, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7792354010613975, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.18384079838404974, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.9431970852279752, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1314584103066183, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.002229059906392737, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.40453778013178854, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.024133378229411195, enabled: true}
-  - id: 3949
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.284567493848289, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.05379954295035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.848330110195897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.025640639410085, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0521233105641754, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9920
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3852429279903786, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17158685440552945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7219516324505468, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.12724180568934676, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9972774511604223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4349940976695159, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.652037128335386, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7600813424770501, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6210350308533488, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7764576599612347, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.6959224323106907, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2045882060337375, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8019430067138045, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4915613069319678, enabled: true}
-  - id: 3950
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9565504684557461, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7786144075461783, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.25411425082099165, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.2503961376352661, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.246483235244904, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.13154234080192637, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3546138568655572, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 9921
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.025921459772354938, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.753054182580943, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8378710209466944, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.12724180568934676, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.46097413005994614, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.941252847281391, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9972774511604223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0568971742737334, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.43521430618790835, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6644690828777389, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.27754622578897703, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8019430067138045, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8696091026732344, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5776112479849045, enabled: true}
-  - id: 3951
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17158685440552945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6144089835145436, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3552288736738958, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.93103948703467, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9972774511604223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4349940976695159, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6210350308533488, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.45199352342706156, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.25305205655947205, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.19626721507808625, enabled: true}
-  - id: 3952
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9093369288159865, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5851234894794363, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.37280549244240035, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3626467319769995, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.629460376049121, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.2711051245994538, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7548267559113919, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.425988498121392, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.40013682203536466, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.2825586043874243, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.9238663806613479, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9922
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.9348954860066176, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.18852288264791672, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.443528365853987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4049578559444429, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.0956825419426569, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.904548148985223, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.4758633106808983, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.124613257866992, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4349940976695159, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.38714949304686813, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.12961527574307066, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6482617509094901, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6644690828777389, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6418303771744804, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.417631026821225, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.005890603815872253, enabled: true}
-  - id: 3953
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17158685440552945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4070150899788374, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36494794640874045, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.29870745502743545, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0313780674367323, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7792354010613975, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6593507662854593, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6210350308533488, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4202021398026825, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2045882060337375, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5087481245242567, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5049762131341582, enabled: true}
-  - id: 3954
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.29471609263306586, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7219516324505468, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8727872641895361, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.0160995084681197, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7792354010613975, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.8909359428316734, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4202021398026825, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.19934268573177943, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5087481245242567, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5049762131341582, enabled: true}
-  - id: 3955
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17158685440552945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.443528365853987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1968927526244326, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.035077237247242404, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6349853750977723, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0434381305519895, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1428693982002596, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6836750220648902, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4349940976695159, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33347036476804437, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.42752095994636696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5911175020052357, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9305694051172417, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8019430067138045, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5776112479849045, enabled: true}
-  - id: 3956
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.3060972055120965, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13602528455860874, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.473823417794764, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0754445844572087, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6690414707442043, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.904548148985223, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.21321427851966135, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.8612032313192453, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7954297483396217, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4066040866516953, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2872152768020078, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6482617509094901, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5086538303122046, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.8836195763611991, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.27754622578897703, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2295812339254488, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1919307462610236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04215252965876529, enabled: true}
-  - id: 3957
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9565504684557461, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.05379954295035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.4317799035422007, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18278510640056878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.39081354751276376, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.6726123827899049, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.20145784179303872, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.7855529538584953, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9691404743592399, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9281464321808804, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1350299729075466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1686253755885296, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3626467319769995, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4406813358512189, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.2503961376352661, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7123868105650927, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.479799893917799, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2566071196482402, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3652625528414122, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9565504684557461, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.05379954295035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3626467319769995, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18278510640056878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5871625940326988, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.109196455672817, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.739116009307212, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2327941575582608, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.07974724421600365, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8552413870635973, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.29286690427349904, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.05891009059051644, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.2503961376352661, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7076981648029256, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2327941575582608, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5240741862599922, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.385182553476542, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4577333254264986, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.634987717874083, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.1320066280232533, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.2503961376352661, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9545023267965245, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.4208378881110648, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.1892876278216939, enabled: true}
+  - id: 9927
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2997683367987976, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5386163516285567, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.02869252241900838, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.0884906727172449, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.21699516971634503, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.41729703418395614, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.21775726195785783, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.11521621418775108, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9817932762396615, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5068317787561141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6971382193932765, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4899276712337235, enabled: true}
-  - id: 3958
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9879140266591193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8702989690148744, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.636421806928714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.054450035204843726, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38780046219418385, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2136010702979067, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7409305043880914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7583837559709833, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6617985974902283, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.377826126984778, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0398280663984899, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9862375089602808, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.396056563445001, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8601766517170573, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.0287468648660494, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7238272272828863, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9405531745959231, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8394336526165922, enabled: true}
-  - id: 3959
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2455117199019512, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5386163516285567, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2200384402885332, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.540447857395805, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.0884906727172449, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6295024451736032, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.41729703418395614, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5427453147304011, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.460232717973718, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5068317787561141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0871432597840558, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4707897151920556, enabled: true}
-  - id: 3960
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9565504684557461, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.05379954295035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.845986025524551, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.4241686405622582, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18278510640056878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.39081354751276376, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.109196455672817, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.5569833757577722, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3546138568655572, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 9928
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5089992971931439, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9943484283704143, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2552491745277579, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3055583858133284, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1745407780902371, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.772961511179046, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5828883110322431, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11529556456421401, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7484336705932382, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.20377265068100126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.460232717973718, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.200316691343353, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.42020396119236575, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0871432597840558, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13480159392963903, enabled: true}
-  - id: 3961
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9879140266591193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2997683367987976, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.24156631246018223, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.0014322545763603145, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9883488490485259, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0594187207483312, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.069933856152992, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5811406171008906, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.41729703418395614, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.21775726195785783, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7924657163912859, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8601766517170573, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5068317787561141, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9405531745959231, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8394336526165922, enabled: true}
-  - id: 3962
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5089992971931439, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9943484283704143, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5656507136347072, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1745407780902371, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5828883110322431, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11529556456421401, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7484336705932382, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7781514383465034, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.460232717973718, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.200316691343353, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.25072680278599485, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0871432597840558, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13480159392963903, enabled: true}
-  - id: 3963
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2997683367987976, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5386163516285567, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.02869252241900838, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0067378992906524, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1674040463195446, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.41729703418395614, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.21775726195785783, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.11521621418775108, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1366844454649525, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9713487342053092, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.1086606183165495, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.22897525788422557, enabled: true}
-  - id: 3964
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2997683367987976, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5307461626380487, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.02869252241900838, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.21699516971634503, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11529556456421401, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.857027584432912, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.20018440348542543, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9817932762396615, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3602429025827127, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3250173406840077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6971382193932765, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4899276712337235, enabled: true}
-  - id: 3965
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6044454000191177, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.0339919743434034, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5556351599506778, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.0884906727172449, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.07649533315792811, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11529556456421401, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.365139038938025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.11521621418775108, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.692047909104413, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.460232717973718, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.200316691343353, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6971382193932765, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13480159392963903, enabled: true}
-  - id: 3966
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9879140266591193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.23311978939444833, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.24156631246018223, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.0014322545763603145, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38780046219418385, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.27717036154678043, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4716104552175547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7409305043880914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7583837559709833, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0398280663984899, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8601766517170573, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.0287468648660494, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.536507262655604, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9405531745959231, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6234546123125777, enabled: true}
-  - id: 3967
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2997683367987976, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1663789719218274, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5656507136347072, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1745407780902371, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7458755276680347, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5828883110322431, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0851059002015706, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.21775726195785783, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.6267194005055459, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.41965077990624255, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1366844454649525, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.200316691343353, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3787882726606262, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.22897525788422557, enabled: true}
-  - id: 3968
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8896859559874652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.13068245149362168, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.24156631246018223, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.0014322545763603145, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38780046219418385, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.014804882897657, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7409305043880914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7583837559709833, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0398280663984899, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8601766517170573, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.0287468648660494, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.536507262655604, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1247038919747367, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8394336526165922, enabled: true}
-  - id: 3969
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.23311978939444833, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.24156631246018223, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6392766693252807, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38780046219418385, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7458755276680347, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.21699516971634503, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.41729703418395614, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.21775726195785783, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0398280663984899, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1366844454649525, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.0287468648660494, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.536507262655604, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6533722134282582, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.22897525788422557, enabled: true}
-  - id: 3970
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.134121789067296, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3398677650369255, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3933870145769818, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5656507136347072, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38780046219418385, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5828883110322431, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8338983205678294, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7484336705932382, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18261702457397166, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3472168181711353, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.74763451056673, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.2362906564121583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.200316691343353, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2973258107427776, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13480159392963903, enabled: true}
-  - id: 3971
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5089992971931439, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9943484283704143, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5656507136347072, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6139143762546584, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8302264620030451, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5828883110322431, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07144191720279063, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7484336705932382, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4934122924700929, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6916807482617156, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.07998188533551942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0871432597840558, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13480159392963903, enabled: true}
-  - id: 3972
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.7136879284222284, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8302437073652245, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9504925624277509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.48610636997070333, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4406813358512189, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.109196455672817, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5525038139843012, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.07396537119631819, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2145315995150026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.34755289521082566, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2327941575582608, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3626467319769995, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.025037769047653, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3466337340437289, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7314034556613287, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.41008041402748613, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.7717853848996169, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.1880621185891242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5070740117729821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15019859801222735, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.01552059881898904, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0545558251916463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6177829342252799, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.4790648748090485, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11891982013416173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5164993652279583, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.49698337171302814, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9758934101950236, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.376721055717606, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2949107720846043, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9051268693127446, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.395738531453707, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3520854053538831, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7205346717744912, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6219788094155292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6107129630242154, enabled: true}
+  - id: 9931
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9879140266591193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.23311978939444833, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8699925031877105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9054631355873866, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.0014322545763603145, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38780046219418385, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.05235809895648863, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5620068821124061, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7108684710481321, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7424349067785347, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6717010331409501, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0398280663984899, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.746563697060947, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.37578981017906304, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.0287468648660494, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7527508511635532, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9405531745959231, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8394336526165922, enabled: true}
-  - id: 3973
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.7624233492098333, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.793567509778633, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8177876426792101, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2364518379965082, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5608676788157165, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.434326425075828, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5953763375413805, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6309205183796098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.24465246852536104, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7694404579886132, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.5656533808879747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8147069241939748, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.34939613185500096, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.6268780904329745, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3520854053538831, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.749867648338216, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3352444552597937, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2120723218644216, enabled: true}
+  - id: 9932
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9867733990683156, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0545558251916463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6177829342252799, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.1953136756994214, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11891982013416173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5164993652279583, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.49698337171302814, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9758934101950236, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.872627146324282, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2949107720846043, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9051268693127446, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.395738531453707, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.007375828245005572, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7205346717744912, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.218476755656614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6107129630242154, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.874304319657792, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5495454615873836, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.793567509778633, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.622579753079103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.25708325582485847, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.4790648748090485, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11891982013416173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.072873135115581, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6128699766635778, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7694404579886132, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.376721055717606, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8609132638141918, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.3977547504386805, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.6268780904329745, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5537432683870949, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.12518876885697905, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7205346717744912, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5568179711984755, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3595036543960021, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.656328938776575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7584293134657163, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.381678252014135, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.622579753079103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.25708325582485847, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.824595723509559, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.25789924782703566, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7593218780100458, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6128699766635778, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9758934101950236, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.376721055717606, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2949107720846043, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.817011444782052, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.001518913021679, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32602736961170087, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7205346717744912, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6219788094155292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.03470305533368595, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7584293134657163, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.793567509778633, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6177829342252799, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.18446027869743, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.07999132720949986, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.33860933257841574, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.072873135115581, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.24465246852536104, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8340012805452346, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.376721055717606, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.870903845459366, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7543241230389709, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.063929642154833, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7366794092101535, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3520854053538831, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.2791991745881162, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3340957661187813, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.11032785345612978, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7584293134657163, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1864379652549928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6260730824763672, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.0024118721276993, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9391527193300531, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21660608593542863, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6309205183796098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6020485303180791, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1252652736413102, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.5656533808879747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.1974411389092723, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7818699833166275, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.912101826880311, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2142171641134612, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.005676927922022, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3352444552597937, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.250956011426803, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.270920609154466, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7584293134657163, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0545558251916463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9613161606771525, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2364518379965082, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.413067335891282, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11891982013416173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1146664346055393, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5164993652279583, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.49698337171302814, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.319152493000234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.513209266420197, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 2.1912846176541443, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3196742863022639, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.6268780904329745, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4610846435219404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7907528766279439, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.005676927922022, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6219788094155292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.12307994833643576, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.01552059881898904, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0545558251916463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6260730824763672, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8411886232093557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.313799948654753, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11891982013416173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5953763375413805, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5164993652279583, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6020485303180791, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1252652736413102, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9017089617525036, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.1974411389092723, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6014669738350977, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.7526418992480295, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.719545864096891, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7205346717744912, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6219788094155292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.250956011426803, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.1079345967750225, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8361941174080325, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0545558251916463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6177829342252799, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.4790648748090485, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5127089809633815, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0999260054625735, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.33585513323441424, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9758934101950236, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9318326272017963, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8147069241939748, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9051268693127446, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.395738531453707, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.12299504025177099, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9854027503419569, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1286122651766832, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.42022134036610725, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5495454615873836, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.381678252014135, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4143303257020314, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.25708325582485847, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.4790648748090485, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11891982013416173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5048822076869421, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6128699766635778, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9758934101950236, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.161047058012935, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2949107720846043, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.6014081633723907, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.253852686637758, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0412193000075853, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.007375828245005572, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7205346717744912, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6219788094155292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.03470305533368595, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8079411494785311, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0545558251916463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6177829342252799, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.1146371746193537, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.313799948654753, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6370323985270321, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0312204783851622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.686183161596102, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6020485303180791, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1252652736413102, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.222518016980075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2949107720846043, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7818699833166275, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.71179516401254, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.16302459364463076, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4733848410367152, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5208840963893573, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6107129630242154, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.8349219156227927, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3118394252260248, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.793567509778633, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5327137338007637, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.313799948654753, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38747166224767904, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.677278295833656, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.072873135115581, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5739897922553043, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7694404579886132, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9318326272017963, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.011475907814638, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7818699833166275, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.11432117767622674, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3520854053538831, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8888873802560063, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.12139106263047256, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.4769828956237363, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.481720639257749, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6030305916706524, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4185561323183432, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1285925995712787, enabled: true}
-  - id: 3974
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8069842713116335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6177411722996147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7926459004496531, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4687671686962012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.22292019732444102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6811111949070366, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.20770563695700506, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.20943198807907712, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9944
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6086666539885959, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.061213303621874, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5402171496748847, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.39617906535744973, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1661688556092662, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3975
+      - {innovation: 0, source: 0, target: 5, weight: 1.7001461752147922, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0461601047042643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7122549108816938, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9276339193786789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6554471855750905, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6383753456815844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4819304408332488, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4001351333494325, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9763608847617766, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.166532753123409, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22881013298081357, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6615245483187975, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.03541455320120601, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3534882856946604, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.25807942353333835, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4090637779994475, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9276339193786789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34627516149272347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7583662645457767, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.3663695267582745, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.2252285543182548, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4001351333494325, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.696583495294147, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.030469391051506124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22881013298081357, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9946
     inputs: 5
     outputs: 4
     nodes:
@@ -2617,1128 +1631,2194 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.021475259695045434, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8127432291830026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.26403469268366053, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3976
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.11093655090843602, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3743969122871895, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.5404021242738954, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3977
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7327778008441281, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.0919445253896276, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.355994657701804, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3978
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4270855827533127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.606087117482558, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28128067501322906, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.003194143055063, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0914247799487504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3468865080470542, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2577861187531297, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.23882337397383746, enabled: true}
-  - id: 3979
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6902061727478292, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8079064011342254, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.6196237719719202, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4702448225629665, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4721285389006591, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.17606998691397258, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.227721892910323, enabled: true}
-  - id: 3980
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.1961456638811414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.5920408061985567, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.927687174182983, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.314970379010502, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3981
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4145473498904093, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0193295225006345, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4570161346673391, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.726070750366883, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4873082699528601, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5029829062665088, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2936563498946322, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.397135726342577, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2472232621978583, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.36337288058983147, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3982
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.7600855263671793, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6656586765007488, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5099218771363252, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0258573470694112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.9125159772194094, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.07927404196691434, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8218123170594972, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6716583106665308, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.025034077091323825, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1342318714987822, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8602941555981396, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0001678356947905, enabled: true}
-  - id: 3983
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6968624395847304, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.45467465975584465, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5445468925935251, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.513946591413249, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3984
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0332520884555116, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0844580183780717, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5824531906721061, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7249713752085885, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.731112201191733, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.185594009891086, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3985
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1200098740592814, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7429825775609908, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.8754062490479515, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.3198797937561024, enabled: true}
-  - id: 3986
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4032158331226254, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.70171099903392, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.062164147483173254, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3987
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2308261153875109, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5707058332960206, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.7588425939526644, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7435321674343625, enabled: true}
-  - id: 3988
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4177358907945552, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6926985967552588, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.11920497730970359, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.022696517068313, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5734570907708305, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.49939780811855, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3989
+      - {innovation: 0, source: 0, target: 5, weight: 3.058923593001308, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4186733798969824, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5263387369225874, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9604440871042683, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5527387618649431, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.9767359546553473, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34627516149272347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.9367769750348443, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.6728300495020685, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4001351333494325, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.015408979251250808, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.12644915536684154, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5249612989549584, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7856732900881362, enabled: true}
+  - id: 9947
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1343156796920173, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3199995186708742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.785944634053994, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.23856193333221737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.4172512511872974, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8497027118963836, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.590411198866578, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3990
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0585244699781757, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4186733798969824, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.9065687504625757, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4883696514071292, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.9767359546553473, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6554471855750905, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.9367769750348443, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.3649947692181916, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2730626711311892, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.8230957247443889, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.2320760330258045, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.015408979251250808, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.12644915536684154, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.060683276052511614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.10690691055550926, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7001461752147922, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0585244699781757, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4186733798969824, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9527215503071473, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.834392256315996, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.15672455710020505, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.9367769750348443, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42968262060691326, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4001351333494325, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3155107452814213, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.030469391051506124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.41387267789672083, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3006441200131603, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8069842713116335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0486327494960324, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.12714982752210102, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7037012793723638, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.5511155530349034, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7926459004496531, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4687671686962012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.22292019732444102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8883050266195104, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.02386377120731431, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.20943198807907712, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4642505661197284, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0461601047042643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.22056491639355286, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8815555266051718, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2377939248909304, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7290619517668906, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.5518176280016927, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.2662593634468204, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.30027800929187987, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7977615583850675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9384693501344812, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.49192953675497153, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11262719861311515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22881013298081357, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7478147121301462, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9281076950375604, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7926459004496531, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6363130915649355, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9100072396695436, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7977615583850675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11262719861311515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.35797656103192277, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0585244699781757, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 4.141467453100147, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.673806774482789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6709573779079776, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9582721761158599, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4687671686962012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6811111949070366, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8840271542194073, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3646089023049921, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.060683276052511614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0585244699781757, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.673806774482789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0615194694407448, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2377939248909304, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6554471855750905, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6383753456815844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.8053363046475106, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.26512808999658055, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.12644915536684154, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.1872217781291292, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1307062159087695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0461601047042643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9723294933697361, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2377939248909304, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5067200765759352, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6383753456815844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.566470330517153, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.8372616987804016, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11262719861311515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22881013298081357, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.07219353695472847, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.537061425352883, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8307097459772548, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3115341880192304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.518436184411538, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5527387618649431, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2014485438259503, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34627516149272347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7583662645457767, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.6728300495020685, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42968262060691326, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4001351333494325, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.067798155420559, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.030469391051506124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.41387267789672083, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.060683276052511614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2840431363996476, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.704029204437074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8656872545806589, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4186733798969824, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40631656490798984, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.778516490473813, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.9767359546553473, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4762887273626504, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.9367769750348443, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.2320760330258045, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.015408979251250808, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.12644915536684154, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.060683276052511614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8069842713116335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5579432971263454, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6177411722996147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5527387618649431, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.575717341910928, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7926459004496531, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4687671686962012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.22292019732444102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6811111949070366, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.41387267789672083, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.20943198807907712, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.24728755940133906, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6100853113067829, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.502313883739931, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9276339193786789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.197145427241892, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34627516149272347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6403277275725194, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42968262060691326, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7977615583850675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.48544666662093927, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.030469391051506124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.41387267789672083, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22881013298081357, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.027901667755983295, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8144794684414586, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.163923204470661, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0461601047042643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.678321894037313, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2377939248909304, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6554471855750905, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6383753456815844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.0351898575648617, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.5500289506384264, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.130632070020086, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3074621243592176, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11262719861311515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.674860792799704, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.2668430894568326, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.508512167190284, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0585244699781757, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4186733798969824, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.673806774482789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.9767359546553473, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0764466906003356, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4687671686962012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7255191778362415, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9664715838961881, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.20770563695700506, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.20943198807907712, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7001461752147922, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2404343475688293, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9208871402421446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4224888637618136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9276339193786789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5527387618649431, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34627516149272347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7583662645457767, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5050997563901642, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42968262060691326, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.0823525977135828, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4001351333494325, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.067798155420559, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.030469391051506124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.41387267789672083, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.08407770937237924, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.027901667755983295, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4264772141815016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8069842713116335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5973679328812201, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6177411722996147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7926459004496531, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4687671686962012, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.22292019732444102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6811111949070366, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -6.173103564942428, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.20770563695700506, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.20943198807907712, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9963
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.062362833177735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3055472964909315, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5527387618649431, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4506547543839359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33539878706479376, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7583662645457767, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42968262060691326, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7977615583850675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.594636079080298, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.030469391051506124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6363966562606511, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.060683276052511614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15972078359890104, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5047012989925137, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.66781492124062, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6177411722996147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.231754611647841, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.054227350932754, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.726788688068249, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.22292019732444102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6811111949070366, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6692269682302422, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.20770563695700506, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.20943198807907712, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5553265046003342, enabled: true}
+  - id: 9965
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.305504308570157, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0461601047042643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6177411722996147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7926459004496531, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4368629830533795, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7977615583850675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8804087063357648, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3262470264504991, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.20770563695700506, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22881013298081357, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6766243531973553, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8069842713116335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.48568713434578337, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0009348745467737, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39027282107789774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6177411722996147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7279085048527874, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.2340737077989929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7365146384987085, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9993589997363159, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7395246597192024, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.7977615583850675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5141052351629759, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.14641432059322435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.20770563695700506, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.8160302717277449, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15996130210241638, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4127159852093654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5460345853455806, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4580566009022444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1117155620916879, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08141431909306165, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.08589137862595475, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7360576942809922, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5597693686950596, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11875867937966342, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7169626841843262, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.477822305567198, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6204215641872537, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2913858971709724, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.48190342379930384, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 4.266161790267728, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.3793689513705805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.1508194382961707, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.44600567633166166, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8600454156281785, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9736407255748084, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.889481920561217, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5460345853455806, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4580566009022444, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1117155620916879, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08141431909306165, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8807962130183149, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7360576942809922, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5125603762799292, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11875867937966342, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7169626841843262, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.477822305567198, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6204215641872537, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.12073575281212354, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.08849625661067007, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 4.784181590846305, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.3793689513705805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.1508194382961707, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.027061888041826, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.609426693267777, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9736407255748084, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.1379612161254, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5460345853455806, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.316193091379208, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.10600620302838593, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08141431909306165, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5352427264815209, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7360576942809922, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5125603762799292, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11875867937966342, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7514837076876288, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.477822305567198, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6204215641872537, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.12073575281212354, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.48190342379930384, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 4.277362182436608, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.5594988290318024, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8963738709906497, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.32235720822642966, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4678351306432682, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9277461574832172, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0464188021967191, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.1679958312947867, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27976769595536166, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.934530237730285, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7754627061937107, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.27843113313527956, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.381896960309501, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7484049800904966, enabled: true}
-  - id: 3991
+      - {innovation: 0, source: 0, target: 5, weight: -1.2434162377682132, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2462737559818673, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.367272533557013, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7907146367368216, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18072584519384938, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7442082521271358, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9625521330487286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2044550506219602, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5412650048081897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.12162502334648229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6114580810948995, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2462737559818673, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5110287191035376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7907146367368216, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18072584519384938, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3403878351258496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2597597767076558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7621594339837645, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5095881620211955, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.81236825066207, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.35349611576298046, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5412650048081897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.12162502334648229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.4773870618437996, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8587977257090915, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2434162377682132, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6883205435052666, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5110287191035376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3262500642481665, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.44494581306062386, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.99226679470657, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0234017071535946, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.32233742208697463, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9625521330487286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.813391904264603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.019136855028292266, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.35882274109736634, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.067333036800344, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.157747389563247, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.1081364479136443, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6698843419516893, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2462737559818673, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.073858356579811, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2734252203370027, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.262977625683618, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7442082521271358, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7127495335510022, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2044550506219602, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5412650048081897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.067333036800344, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.129244860096397, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5924691496418717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2434162377682132, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2462737559818673, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.367272533557013, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2734252203370027, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18072584519384938, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.652805935506718, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.610986672983102, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2044550506219602, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.019136855028292266, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6731497407049765, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.7402983048833867, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.48691970525985395, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.9249779805154991, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9705887950690182, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5110287191035376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.228007742724328, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.261200392427029, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.069105247286077, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5418703649109171, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.46203202713373503, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7824128541102028, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7388447442926827, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9625521330487286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.813391904264603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.2709664064156253, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.959660529069798, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6651874204768393, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4773051927832153, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.6321226611580255, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.073858356579811, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.228007742724328, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.1352459493190258, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5730079671456609, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2092334361062171, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1217469689637316, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.813391904264603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.019136855028292266, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.959660529069798, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9942159196051663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.535376558330253, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.442023446620647, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.42524313438637573, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2434162377682132, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.9400081866514705, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5110287191035376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.055679251180703, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.10592691658436441, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2294925313390339, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.512500899866868, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5730079671456609, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6504656153816868, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.024923694246641, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2044550506219602, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.36132110063396694, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2567449017372077, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.067333036800344, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.73683609510306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8245275708802728, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.0813308673999908, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4773051927832153, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9705887950690182, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9159582494197285, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.228007742724328, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.30207185494955824, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8674714624172855, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0234017071535946, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9625521330487286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.588931382335389, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3964248636257164, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3735786745313002, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5928722032791746, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4773051927832153, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2462737559818673, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5110287191035376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2734252203370027, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.261200392427029, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7180534355066075, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5730079671456609, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8402245597679979, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4545230832377025, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.813391904264603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17219206172427537, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.37547798260663645, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.959660529069798, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3448356415982795, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.19685428606817124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9980
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7375005455173809, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1490103014140836, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7414290748889913, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6024531330170415, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2104125930944257, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6828403027691117, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.0733847336365866, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5266511019158469, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9926468568832759, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1315833069842396, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6739574841244032, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.8508941380666526, enabled: true}
-  - id: 3992
+      - {innovation: 0, source: 0, target: 5, weight: -1.6114580810948995, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.7056874633905323, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5110287191035376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8558676788874426, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1891802791895447, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.06113628635330931, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0255327972222892, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7073794815011383, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5160725092342824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.17173569757207, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5095881620211955, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.782459997077903, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.36132110063396694, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.2709664064156253, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.2318051515622797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.067333036800344, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8245275708802728, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9981
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.240390055257901, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.9608809138809522, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2700604860247227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0035511673408446104, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3493408065306632, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.24542091834840218, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8028548831285566, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.20888113637150332, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3993
+      - {innovation: 0, source: 0, target: 5, weight: -1.4773051927832153, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9705887950690182, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.193633745574712, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.101689511339889, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18072584519384938, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5512144335271271, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8518378208431132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7780812519611551, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9606683643235712, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.660919984060991, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.813391904264603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5412650048081897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.40492464412553075, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.322164592767918, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9982
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2434162377682132, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4804368416877416, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.367272533557013, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.228007742724328, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.261200392427029, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.069105247286077, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.835081611817273, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7442082521271358, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9625521330487286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2044550506219602, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.4963175832949769, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.09272474152456134, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.12162502334648229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.949873631085658, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9011119939652942, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.20083798123106067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.131508805350013, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.6701103684688743, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.016995574001352, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6724506340011405, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5540249992982966, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.23135281646917194, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7648860671678581, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.522085071155989, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.9702061346074395, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1026796926004736, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.08300637487803725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4076338701122695, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.3619320509518746, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.196110976712752, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3171222811419938, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.29202617955746546, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.45914537149696455, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.08735630377798587, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.966141969278051, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9959563132730685, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0411129018194925, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.2648659503536416, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7291382836285965, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3994
+      - {innovation: 0, source: 0, target: 5, weight: 3.3944332309809164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.602828458579959, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8442466801507205, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.158439537068088, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5972226924582319, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5540249992982966, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.802921824686739, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7151020485720896, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4076338701122695, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.196110976712752, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7484551809887829, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.11710240318915305, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.522085071155989, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.011158566470183, enabled: true}
+  - id: 9987
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7254819522956626, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.0738929186865107, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8912172873763327, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.03902502228514315, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6486864033016903, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2610955032414265, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -4.955208508874412, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6815598506819309, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.838533755670856, enabled: true}
-  - id: 3995
+      - {innovation: 0, source: 0, target: 5, weight: 3.9241680100540757, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.619112180097237, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.026727019290833248, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.20083798123106067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0099932919763384, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5398046589577359, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5573189102404887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5747049891463705, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7880500152619434, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.004751333049352491, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.01761532517587555, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6777771579671308, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.135510361875072, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.522085071155989, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5573189102404887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8649171890602685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4076338701122695, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.9706535201775641, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.871484641026536, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.522085071155989, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.9125852031165342, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.3314155287494278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.627357045400065, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5540249992982966, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.802921824686739, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4158849773980928, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.658805516655643, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07068411489828952, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.070399529951005, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.3944332309809164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.602828458579959, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5573189102404887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8649171890602685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05939136852822591, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.806058401081291, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.124946572850299, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4076338701122695, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9821205140423384, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.196110976712752, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.958720635840353, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7352649196801062, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0618696226761917, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.3944332309809164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5606943990016173, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.602828458579959, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5573189102404887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6981358766004706, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7886790120886005, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5540249992982966, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.802921824686739, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.255070788939756, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4076338701122695, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.002119048518279, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.196110976712752, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8108158881320591, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.29202617955746546, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2465231248708293, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.08114103139359127, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.8418033853964646, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.211919442422427, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.20799900274864394, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.20083798123106067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5540249992982966, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.802921824686739, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.659585960111292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.196110976712752, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.29202617955746546, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.522085071155989, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.949543728720877, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.0919917870334823, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.672740755142158, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6939524078094859, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.37820877300795686, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.2829049622497163, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.49729747687826326, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6738213672401969, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.13216198311351213, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.15344550879383118, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8584581761385683, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8031668859537416, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.45241876019844635, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.602828458579959, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7070157572738442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7116126630256339, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1727224865008923, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.35237503679099813, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.39197879516488965, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.431246769981637, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.37913874478245235, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.29202617955746546, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0153391470246773, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6748323563267694, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5063493723096846, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.602828458579959, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8649171890602685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.160042580464285, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0322340600893058, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.953317527968422, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.958720635840353, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.504581670616919, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9958373532992806, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3711351713969776, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.577116138407683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.44755853672763773, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.093616679420351, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3587813609657834, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 9999
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9493503643568802, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.696304567833339, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.462982137443157, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.3228622909621848, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3671483534936412, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.262000093557456, enabled: true}
-  - id: 3996
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7452063215731646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1189199161553995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4205982992077511, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.257359971816476, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4874949608016841, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.4394516565308053, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3997
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.209006494365857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.8323066433608142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.24678457794173975, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7779671077104244, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.134130284363164, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7560329823129177, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3998
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3114428397552595, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.720679831713077, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0321539873746324, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.3218371625372654, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.7076651157693388, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.07810445326932, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
-  - id: 3999
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4063849507488166, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.052851821903276565, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.22579114875052636, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6783272160619833, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6145822973722408, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 3.5772722970542574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7019830858114395, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5800728102563986, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.20083798123106067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452169048152614, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.064197037004569, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.358175886223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.13224612943724348, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.487110444399507, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6760336092672303, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7825087101946635, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2654232135272297, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.13419036019899244, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12358497248383249, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 25
     created: 0
-    members: [3900, 3901, 3902, 3903, 3904, 3905, 3906, 3907, 3908, 3909, 3910, 3911, 3912, 3913, 3914, 3948]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911]
     representative:
-      id: 3807
+      id: 9805
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
+        - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.9601914205031288, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.3021613089620496, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.2467117031775161, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.7316417333109992, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.10493762108683939, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.255112709063238, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.11153660709466684, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.6367555937057963, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.4537255905216506, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.8805015421177459, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.12006508761475532, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.26394454947107315, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.4580676178895414, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.08520629920094, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.325996523488254, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.23266290440150916, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.971186892443905, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.3077475949520854, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.40487438124452113, enabled: true}
-  - id: 1
-    best_fitness: 10
-    last_improved: 26
-    created: 0
-    members: [3915, 3916, 3917, 3919, 3920, 3921, 3922, 3923, 3924, 3925, 3926, 3927, 3928, 3929, 3930, 3931, 3932, 3933, 3966]
-    representative:
-      id: 3833
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.9861194381471796, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.4807075315542768, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.8347751653296283, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -1.0052542088148788, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.726501634117657, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.8665705675273615, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.2650069225270442, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.2809959021301044, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.4235587420643925, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.4582894643428526, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.47732461127971676, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.8002331525686368, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.2117221169145933, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.615330902472904, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -1.399278402620384, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.6534840474936368, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.5600800558316053, enabled: true}
-  - id: 43
-    best_fitness: 8.2864709553187
-    last_improved: 33
-    created: 33
-    members: [3934, 3935, 3936, 3937, 3938, 3939, 3940, 3941, 3942]
-    representative:
-      id: 3853
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.6065742110193117, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.5580058117934295, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.5290904406756356, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.29376788472970405, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.3104396296290804, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.006284925522774, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.3152228335800098, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -3.3289202546334216, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.819218408285192, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.24604027370818293, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.482137555535402, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.684789009910109, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.32482134036511945, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.9099104533581155, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.19256551497047525, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -3.1365616852151272, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -3.4119387745243914, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.153269363123391, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.4400910171667876, enabled: true}
-  - id: 44
-    best_fitness: 7.334650825522397
-    last_improved: 37
-    created: 33
-    members: [3944, 3945, 3946, 3947, 3949, 3950, 3951, 3952, 3953, 3954, 3955, 3956]
-    representative:
-      id: 3867
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.960406366586684, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.18852288264791672, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.6144089835145436, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -1.0754445844572087, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.3552288736738958, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.904548148985223, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.7167651241520994, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 3.262721310403499, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -3.124613257866992, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.7954297483396217, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.4066040866516953, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.24667770423773203, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.6482617509094901, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.6644690828777389, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.4412267612308565, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.8507127114266337, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.27754622578897703, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.2295812339254488, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.202364372540101, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.005890603815872253, enabled: true}
-  - id: 48
-    best_fitness: 10
-    last_improved: 37
-    created: 37
-    members: [3957, 3958, 3959, 3960, 3961, 3962, 3963, 3964, 3965, 3967, 3968, 3969, 3970, 3971, 3972]
-    representative:
-      id: 3886
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.729062275782304, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.5089992971931439, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.9943484283704143, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.5656507136347072, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.3386025880823055, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.1745407780902371, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.2529633476714445, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.5658634542414247, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5828883110322431, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.9039486038040826, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.11529556456421401, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.7484336705932382, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.3770044233162694, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.26193449495754084, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -2.7084716421143766, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -2.460232717973718, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.200316691343353, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.36394233763295153, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.0871432597840558, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.13480159392963903, enabled: true}
-  - id: 49
-    best_fitness: 1.252909058866712e-14
-    last_improved: 38
-    created: 38
-    members: [3943]
-    representative:
-      id: 3804
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: gaussian}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: identity}
         - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.2238126534932634, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.1097547669157013, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -2.277145887054824, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.9109218372160811, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.21729385703710713, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.5838649376584915, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.3152228335800098, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6777618130938129, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.373164768186241, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.7845241518161044, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.7717653175839536, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.2980931916193355, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.8427745520297772, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.4208662977165076, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.752563916931321, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.325996523488254, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -3.1775530540997017, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -1.329110390674811, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.3522700070936846, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.38769926956855266, enabled: true}
-  - id: 51
-    best_fitness: 5.292984667297951
-    last_improved: 38
-    created: 38
-    members: [3918, 3973, 3974, 3975, 3976, 3977, 3978, 3979, 3980, 3981, 3982, 3983, 3984, 3985, 3986, 3987, 3988, 3989, 3990, 3991, 3992, 3993, 3994, 3995, 3996, 3997, 3998, 3999]
+        - {innovation: 0, source: 0, target: 5, weight: -1.0137355352524953, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.3900807193944458, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.7457296719750262, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.8188189880385905, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.31597039108519437, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.5729617193967083, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.8014984932445726, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.275787602391185, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.14994087319831928, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.9761636925597672, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.6805695379833786, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.6007561491799944, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.16184090847380173, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.806929691020087, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.2790120666253488, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.5382696894227927, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.05555844620852185, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.1535454410400026, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.2605683003580073, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.3862561928581338, enabled: true}
+  - id: 83
+    best_fitness: 9.901760528516373
+    last_improved: 89
+    created: 64
+    members: [9912, 9913, 9914, 9915, 9916, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9924, 9925, 9927, 9928, 9929]
     representative:
-      id: 3829
+      id: 9813
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: gaussian}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: cosine}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -1.1327263188853296, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.9565504684557461, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.407566605446065, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.05379954295035, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.5336305166961295, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.46346554831111086, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9592394746020314, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.9174622402403694, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.18278510640056878, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.39081354751276376, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.109196455672817, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.29926579624692273, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.7855529538584953, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.1659753945110191, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.7800442099141431, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.8554527995217491, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.2330141836302801, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.41171513104573365, enabled: true}
+  - id: 106
+    best_fitness: 9.173092146385407
+    last_improved: 95
+    created: 73
+    members: [9930, 9931, 9932, 9933, 9934, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9942]
+    representative:
+      id: 9890
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 3.382967322197137, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.7584293134657163, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.793567509778633, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.7753046638647236, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.3985126099584856, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 2.4790648748090485, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.1662303788148227, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7810221869894786, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.072873135115581, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.17507094914563537, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.7694404579886132, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.5656533808879747, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.8147069241939748, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.7818699833166275, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -6.6268780904329745, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.7883352108730584, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.2142171641134612, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.3420016068962656, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.3352444552597937, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.5815187477922358, enabled: true}
+  - id: 121
+    best_fitness: 9.33166267013778
+    last_improved: 96
+    created: 83
+    members: [9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9951, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9959, 9960, 9961, 9962, 9963, 9964, 9966]
+    representative:
+      id: 9845
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.4417967535873575, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 3.0326222281886133, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.4473161255272545, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.379475177366756, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.7763296104384063, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.46961389575824525, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.1831354069209168, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.6554471855750905, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.6383753456815844, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.312533914838104, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.6811111949070366, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -1.8821706675656245, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -5.825923459434093, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.15496123068994505, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.015408979251250808, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.7830978983012677, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.0969759843693128, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.7162730573805316, enabled: true}
+  - id: 131
+    best_fitness: 8.483033559696166
+    last_improved: 92
+    created: 88
+    members: [9967, 9968, 9969]
+    representative:
+      id: 9863
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.1344191889118591, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.5460345853455806, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.601236153259511, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.0003122643972704, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.08141431909306165, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.2328966343200647, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.7360576942809922, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.6684346227592204, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.5372258683871323, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.982052937244852, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.477822305567198, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.6204215641872537, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.2913858971709724, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.48190342379930384, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 4.266161790267728, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 2.3793689513705805, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -1.1508194382961707, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.3570016879252572, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.1799136515005035, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.9736407255748084, enabled: true}
+  - id: 137
+    best_fitness: 8.483033559696166
+    last_improved: 95
+    created: 93
+    members: [9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982]
+    representative:
+      id: 9866
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -1.2434162377682132, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -2.6994704109563576, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.367272533557013, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.7907146367368216, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.18072584519384938, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.28211137023337896, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9983585381239293, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.318998631143995, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.7442082521271358, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.9062778610775929, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.9625521330487286, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.2044550506219602, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.2877504748075771, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 0.5412650048081897, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.731417955631332, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.5515432537978391, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -4.567273487823383, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -2.505006616650107, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.0647662062262155, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.009363353674934793, enabled: true}
+  - id: 140
+    best_fitness: 3.989422270319028
+    last_improved: 97
+    created: 95
+    members: [9983, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
+    representative:
+      id: 9888
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 3.0945337676892737, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.8422093788859502, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.602828458579959, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.1831020865339112, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.8512715035730007, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.020034758206510128, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.20083798123106067, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.5540249992982966, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 2.95544593276153, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.2696051518600895, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.0544365703262404, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.29009216024568696, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.343762722393245, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.1177917145554015, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -5.4646840549945095, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.0284055682273636, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.545499724960079, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.479067465269716, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.12554231524191992, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 3.032243180993221, enabled: true}
+  - id: 145
+    best_fitness: 0
+    last_improved: 98
+    created: 98
+    members: [9965]
+    representative:
+      id: 9841
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.4704035477640836, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.6807192098877213, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.524150888683159, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.36052109570927826, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.2220322729363864, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.8201036763514633, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.7475092840920123, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.9696460672474411, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.11005980267240112, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.0527514301096943, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.19281770853297103, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.6653311681540025, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.9815631371896829, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.2674893665148901, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -3.9628518309494094, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.0145495893272765, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.10151001628924, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.06543733469336599, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -2.012541875561827, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.2156551317685604, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 2.535348331004772, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.6592122302369599, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.8994771050804435, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.6139109707918724, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.379475177366756, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.7120451729217447, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9486775197778105, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.3674658118954215, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.253545789419243, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.18815791566472123, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.6383753456815844, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.5519149624082136, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.16127903482888495, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -1.7136630586798247, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.979735388165099, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.8373796297612914, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.1444601715788454, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.2305797153754361, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.060683276052511614, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.10104739141440872, enabled: true}
+  - id: 146
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9926]
+    representative:
+      id: 9926
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -1.0834065644195277, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.9789799574406659, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.760721516198916, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.3454552211934114, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.5240741862599922, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.543286798437776, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 2.385182553476542, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.4577333254264986, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.634987717874083, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.1523997422671575, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.1320066280232533, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.2503961376352661, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.480687139248914, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.5493956607807298, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.9545023267965245, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.056013472684977916, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.11333542774029648, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.6811293026463658, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -1.4208378881110648, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.1892876278216939, enabled: true}
 champion:
   fitness: 10
   generation: 13
@@ -3817,4 +3897,64 @@ history:
   - [36, 10, 1.5417529101411451, 2.491241881103302, 0, 3600, 4, 6, 20, 0]
   - [37, 10, 1.0088534470908601, 2.0437063623535274, 0, 3700, 6, 6, 20, 0]
   - [38, 10, 1.3985148933429121, 2.5168527148476096, 0, 3800, 9, 6, 20, 0]
-# checksum fnv1a64 aabae351c212d353
+  - [39, 10, 1.5401000146243797, 2.6509461215450916, 0, 3900, 7, 6, 20, 0]
+  - [40, 10, 1.9181580378626157, 3.0539957917604705, 0, 4000, 8, 6, 20, 0]
+  - [41, 10, 1.7168046662269745, 2.74837113380031, 0, 4100, 8, 6, 20, 0]
+  - [42, 10, 1.5242527529554593, 2.8768302926271114, 0, 4251, 7, 6, 20, 0]
+  - [43, 10, 1.0649081976542396, 2.4113935063115424, 0, 4300, 7, 6, 20, 0]
+  - [44, 10, 1.3736204026865675, 2.542321298364966, 0, 4400, 6, 6, 20, 0]
+  - [45, 10, 1.6737113601078781, 2.770010808205473, 0, 4500, 9, 6, 20, 0]
+  - [46, 10, 1.665305203517427, 2.717037133639441, 0, 4600, 7, 6, 20, 0]
+  - [47, 10, 1.720583871290782, 2.9412530930094802, 0, 4700, 7, 6, 20, 0]
+  - [48, 10, 1.9281936119994187, 2.899360983570254, 0, 4800, 7, 6, 20, 0]
+  - [49, 10, 1.9138353082701332, 3.066655983677507, 0, 4900, 6, 6, 20, 0]
+  - [50, 10, 1.6093265201744942, 3.077693727155235, 0, 5000, 6, 6, 20, 0]
+  - [51, 10, 1.5738601063736735, 2.8885922978565444, 0, 5100, 7, 6, 20, 0]
+  - [52, 10, 1.676535226425203, 2.8396055510342073, 0, 5200, 7, 6, 20, 0]
+  - [53, 10, 1.5414902664895294, 2.756387353830193, 0, 5300, 9, 6, 20, 0]
+  - [54, 10, 1.507907490413083, 2.5850553709029422, 0, 5400, 9, 6, 20, 0]
+  - [55, 10, 1.6651817249828047, 2.9036439488311285, 0, 5507, 5, 6, 20, 0]
+  - [56, 10, 1.1098702032842203, 2.356575983728104, 0, 5600, 7, 6, 20, 0]
+  - [57, 10, 1.7112691291091635, 2.9140884527018054, 0, 5700, 9, 6, 20, 0]
+  - [58, 10, 2.0704574732983625, 3.300247285224266, 0, 5800, 8, 6, 20, 0]
+  - [59, 10, 1.195414007958702, 2.8225655566150203, 0, 5900, 5, 6, 20, 0]
+  - [60, 10, 1.5316177823237729, 2.858481898987493, 0, 6000, 7, 6, 20, 0]
+  - [61, 10, 1.8690906902718825, 3.052740520377007, 0, 6100, 6, 6, 20, 0]
+  - [62, 10, 1.8789650924960128, 3.31452445876474, 0, 6200, 7, 6, 20, 0]
+  - [63, 10, 1.5139261291119148, 2.806402976510378, 0, 6300, 5, 6, 20, 0]
+  - [64, 10, 1.9157104750324216, 3.3412517980597873, 0, 6400, 6, 6, 20, 0]
+  - [65, 10, 1.9491863879459828, 3.112900045787269, 0, 6500, 7, 6, 20, 0]
+  - [66, 10, 1.415249273401935, 2.67532707627977, 0, 6600, 10, 6, 20, 0]
+  - [67, 10, 1.3647003636057897, 2.607314481818831, 0, 6700, 11, 6, 20, 0]
+  - [68, 10, 1.349787123916158, 2.7307889120453197, 0, 6800, 9, 6, 20, 0]
+  - [69, 10, 1.2283511321396816, 2.405877520144069, 0, 6900, 11, 6, 20, 0]
+  - [70, 10, 1.8208998086499781, 2.768895338275047, 0, 7000, 8, 6, 20, 0]
+  - [71, 10, 1.628319484268244, 2.6565944615197155, 0, 7103, 8, 6, 20, 0]
+  - [72, 10, 2.068958472619067, 3.156875721977695, 0, 7200, 7, 6, 20, 0]
+  - [73, 10, 2.1884698178607453, 3.319997588661584, 0, 7300, 8, 6, 20.01, 0.01]
+  - [74, 10, 1.4901975332223598, 2.720465833653946, 0, 7400, 8, 6, 19.96, 0.02]
+  - [75, 10, 1.8490107421537834, 3.0083537225126142, 0, 7500, 5, 6, 20, 0]
+  - [76, 10, 1.5424451255190121, 2.9016940393028787, 0, 7600, 7, 6, 20, 0]
+  - [77, 10, 1.601884883096836, 2.7993356718242306, 0, 7700, 9, 6, 20, 0]
+  - [78, 10, 1.8492081525022248, 2.9755341213969944, 0, 7800, 9, 6, 20, 0]
+  - [79, 10, 1.9197499344660278, 2.9863485438978565, 0, 7900, 8, 6, 20, 0]
+  - [80, 10, 1.6474463287924248, 2.736890242601845, 0, 8000, 9, 6, 20, 0]
+  - [81, 10, 2.034664729677697, 3.0436622807111213, 0, 8100, 9, 6, 20, 0]
+  - [82, 10, 2.452170687571928, 3.3944792093432796, 0, 8200, 7, 6, 20.01, 0.01]
+  - [83, 10, 1.4905125103700578, 2.616596327660089, 0, 8300, 8, 6, 20, 0]
+  - [84, 10, 1.6629495948147843, 2.795668419804544, 0, 8400, 9, 6, 20, 0]
+  - [85, 10, 2.1671023405869314, 3.230733849836588, 0, 8500, 11, 6, 20, 0]
+  - [86, 10, 1.9575658726228442, 3.0246652281803645, 0, 8600, 10, 6, 20, 0]
+  - [87, 10, 1.7557137146677184, 2.9249023885451306, 0, 8700, 12, 6, 20, 0]
+  - [88, 10, 1.9130906407170927, 3.0993802782779785, 0, 8800, 9, 6, 20, 0]
+  - [89, 10, 1.686115302493592, 2.8891440743895394, 0, 8900, 11, 6, 20, 0]
+  - [90, 10, 1.6542947058600705, 2.750250978830301, 0, 9000, 11, 6, 20, 0]
+  - [91, 10, 2.207721029980108, 2.9146692432363173, 0, 9100, 10, 6, 20, 0]
+  - [92, 10, 1.8912841719321676, 2.8522720330336986, 0, 9200, 9, 6, 20, 0]
+  - [93, 10, 1.9935191430438888, 2.982209087199033, 0, 9301, 7, 6, 20, 0]
+  - [94, 10, 1.7254513546081203, 3.052052183985563, 0, 9400, 9, 6, 20, 0]
+  - [95, 10, 2.3352394470366744, 3.32264015214714, 0, 9500, 8, 6, 20, 0]
+  - [96, 10, 1.5672690367798432, 2.9486948448931742, 0, 9600, 8, 6, 20.01, 0.01]
+  - [97, 10, 1.6967960361121326, 2.8189335364287333, 0, 9700, 10, 6, 20, 0]
+  - [98, 10, 1.5320143766568106, 2.571291457567323, 0, 9800, 10, 6, 20, 0]
+# checksum fnv1a64 ea2c5c908f156d8f
