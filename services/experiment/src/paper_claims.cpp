@@ -16,6 +16,10 @@ double of_gait(const Coordination& c, double value) {
 
 }  // namespace
 
+double champion_hips_phase_shift(const RunAnalysis& run) {
+  return of_gait(run.champion.proximal, run.champion.proximal.phase_shift());
+}
+
 std::vector<PaperClaim> paper_claims(const StudyPlan& plan) {
   const std::size_t tail = tail_generations(plan.generations);
   const std::string last_gens = tail == 1 ? "the last generation" : fmt::format("the last {} generations", tail);
@@ -60,8 +64,7 @@ std::vector<PaperClaim> paper_claims(const StudyPlan& plan) {
     return r.champion.mean_weight;
   }).format = "{:.4f}";
   add("hips_phase_shift", "gait phase shift 1 − R, hips (0 = legs in phase)",
-      "HyperNEAT in phase, τ phase-shifted (by eye)",
-      [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.phase_shift()); });
+      "HyperNEAT in phase, τ phase-shifted (by eye)", champion_hips_phase_shift);
   // The same measure over each run's final population's best genomes; runs that kept no
   // checkpoint have none.
   add("top_hips_phase_shift",

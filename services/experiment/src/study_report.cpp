@@ -460,9 +460,7 @@ void write_coordination_table(Report& r) {
 
 // The hips' phase shift of the two methods' champions, tested (the paper's by-eye impression).
 void write_coordination_test(Report& r) {
-  const RunMeasure hips = [](const RunAnalysis& run) {
-    return run.champion.proximal.valid ? run.champion.proximal.phase_shift() : std::numeric_limits<double>::quiet_NaN();
-  };
+  const RunMeasure hips = champion_hips_phase_shift;
   const auto h = values(r.a, r.H, hips), t = values(r.a, r.T, hips);
   if (h.size() < runs_of(r.a, r.H) || t.size() < runs_of(r.a, r.T))
     r.md << fmt::format(

@@ -15,6 +15,9 @@ namespace taugait::experiment {
 // One value per run; NaN when the run has none (e.g. the gait of a robot that stands still).
 using RunMeasure = std::function<double(const RunAnalysis&)>;
 
+// The champion's hips' phase shift 1 - R, or NaN when fewer than two hips move (no gait).
+double champion_hips_phase_shift(const RunAnalysis& run);
+
 struct PaperClaim {
   enum class Columns {
     compared,  // both methods' cells and the test between them
