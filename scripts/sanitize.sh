@@ -6,7 +6,8 @@
 #   TAUGAIT_SANITIZE_TARGETS="test_a test_b" scripts/sanitize.sh thread
 # or only some executables built, then ctest with the arguments given (what scripts/test.sh does
 # for the unit tests under AddressSanitizer):
-#   TAUGAIT_SANITIZE_TARGETS="test_a fuzz_replay_b" scripts/sanitize.sh address -L unit
+#   TAUGAIT_SANITIZE_TARGETS=taugait_unit_tests scripts/sanitize.sh address -L unit
+# (taugait_unit_tests is every unit-test executable, built in parallel)
 # address: AddressSanitizer and UndefinedBehaviorSanitizer, aborting on the first report (leaks
 # included); thread: ThreadSanitizer. Our code is instrumented, Debian's Fast DDS, Bullet and
 # yaml-cpp are not (a race or overflow inside them is not seen). The Python module is left out

@@ -30,11 +30,6 @@ fi
 # UBSan, aborting on the first report. The integration suites under them: scripts/sanitize.sh
 # address (too long for this run on 2 cores). TAUGAIT_ASAN=0 skips it.
 if [[ $# -eq 0 && ${TAUGAIT_ASAN:-1} != 0 ]]; then
-  units=$(ctest --test-dir build -L unit --show-only=json-v1 | python3 -c '
-import json, os, sys
-tests = json.load(sys.stdin)["tests"]
-print(" ".join(sorted({os.path.basename(t["command"][0]) for t in tests
-                       if "command" in t and os.path.basename(t["command"][0]).startswith(("test_", "fuzz_replay_"))})))')
   # (Deploy checks the systemd units against the taugait binary, which this build leaves out.)
-  TAUGAIT_SANITIZE_TARGETS="$units" scripts/sanitize.sh address -L unit -E '^Deploy\.'
+  TAUGAIT_SANITIZE_TARGETS=taugait_unit_tests scripts/sanitize.sh address -L unit -E '^Deploy\.'
 fi

@@ -10,6 +10,11 @@ target_compile_definitions(taugait_test_support PUBLIC
 add_library(taugait_dds_test_main STATIC support/dds_test_main.cpp)
 target_link_libraries(taugait_dds_test_main PUBLIC taugait_test_support)
 
+# Every unit-test executable, as one target: `cmake --build B --target taugait_unit_tests -jN`
+# builds them in parallel, where naming 60 targets on one command line builds them one by one
+# (scripts/test.sh builds this under ASan + UBSan).
+add_custom_target(taugait_unit_tests)
+
 # taugait_test(<name> LABEL <label> [DOMAIN <id>] SOURCES ... LIBS ...)
 # Every test of one executable shares a DDS domain and a resource lock, so tests of different
 # executables can run in parallel without hearing each other.
@@ -19,6 +24,7 @@ function(taugait_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} taugait_test_support taugait_warnings GTest::gmock)
   if(T_LABEL STREQUAL "unit")
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
+    add_dependencies(taugait_unit_tests ${name})
   else()
     target_link_libraries(${name} PRIVATE taugait_dds_test_main)
     add_dependencies(${name} taugait)
