@@ -16,6 +16,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_library(taugait_sim
   src/robot_model.cpp
+  src/kinematic_tree.cpp
   src/sim_config.cpp
   src/servo_model.cpp
   src/bullet_robot.cpp

@@ -1,9 +1,11 @@
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/evolution/substrate_file.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -148,6 +150,43 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
   }
   check_roles(l, origin);
   return l;
+}
+
+namespace {
+
+// The shortest text that reads back to exactly `v`.
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+void format_layer(std::ostringstream& out, const char* key, const std::vector<SubstrateCell>& cells) {
+  out << key << ":\n";
+  for (const SubstrateCell& c : cells) {
+    out << "  - {x: " << shortest(c.x) << ", y: " << shortest(c.y);
+    if (!c.role.empty()) out << ", role: " << c.role;
+    out << "}\n";
+  }
+}
+
+}  // namespace
+
+std::string format_substrate_layout(const SubstrateLayout& l, const std::string& header) {
+  std::ostringstream out;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) out << (line.empty() ? "#" : "# " + line) << "\n";
+  if (!header.empty()) out << "\n";
+  out << "weight_threshold: " << shortest(l.weight_threshold) << "\nmax_weight: " << shortest(l.max_weight)
+      << "\nmax_delay_ticks: " << l.max_delay_ticks << "\nleak_ticks: " << shortest(l.leak_ticks)
+      << "\ntick_rate: " << shortest(l.tick_rate) << "\ngait_frequency: " << shortest(l.gait_frequency)
+      << "\noscillator: " << (l.oscillator ? "true" : "false")
+      << "\nadd_distance_input: " << (l.add_distance_input ? "true" : "false")
+      << "\nsquash_inputs: " << (l.squash_inputs ? "true" : "false") << "\n\n";
+  format_layer(out, "inputs", l.inputs);
+  format_layer(out, "hidden", l.hidden);
+  format_layer(out, "outputs", l.outputs);
+  return out.str();
 }
 
 SubstrateLayout load_substrate_layout(const std::filesystem::path& file) {

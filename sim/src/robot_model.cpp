@@ -11,20 +11,13 @@
 
 #include <taugait/config/input_file.hpp>
 
+#include "urdf_pose.hpp"
+
 namespace taugait::sim {
 
 namespace {
 
 constexpr double kServoHalfRange = 2.6180;  // rad: 150 degrees, half of the AX-12A's 300
-
-Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
-  double x, y, z, w;
-  p.rotation.getQuaternion(x, y, z, w);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return t;
-}
 
 }  // namespace
 
@@ -81,7 +74,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
       throw ModelError(origin + ": link '" + l.name + "' has no positive mass");
     const auto& in = *item.link->inertial;
     l.mass = in.mass;
-    l.inertial = to_eigen(in.origin);
+    l.inertial = to_isometry(in.origin);
     l.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     // A physical inertia tensor is positive definite (and its moments obey the triangle
     // inequality); anything else makes the dynamics meaningless (NaN trials).
@@ -96,7 +89,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
     for (const auto& c : item.link->collision_array) {
       if (!c || !c->geometry) continue;
       ShapeSpec s;
-      s.origin = to_eigen(c->origin);
+      s.origin = to_isometry(c->origin);
       switch (c->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& b = static_cast<const urdf::Box&>(*c->geometry);
@@ -138,7 +131,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
       js.name = j.name;
       js.parent_link = item.parent;
       js.child_link = index;
-      js.origin = to_eigen(j.parent_to_joint_origin_transform);
+      js.origin = to_isometry(j.parent_to_joint_origin_transform);
       const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
       if (!axis.allFinite() || !(axis.norm() > 1e-9)) {
         throw ModelError(origin + ": joint '" + j.name + "' has no axis (a zero or non-finite vector)");

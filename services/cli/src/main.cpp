@@ -23,6 +23,7 @@
 #include <taugait/cli/recording_cli.hpp>
 #include <taugait/cli/security_cli.hpp>
 #include <taugait/cli/sim_cli.hpp>
+#include <taugait/cli/substrate_cli.hpp>
 #include <taugait/cli/topic_cli.hpp>
 #include <taugait/cli/view_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -90,6 +91,7 @@ int run(int argc, char** argv) {
   taugait::cli::add_topic_command(app, common, status);
   taugait::cli::add_recording_commands(app, common, status);
   taugait::cli::add_genome_commands(app, status);
+  taugait::cli::add_substrate_commands(app, status);
   taugait::cli::add_sim_command(app, common, status);
   taugait::cli::add_evolution_commands(app, common, status);
   taugait::cli::add_experiment_commands(app, common, status);
