@@ -48,6 +48,84 @@ double RobotModel::lowest_point() const {
   return lowest;
 }
 
+namespace {
+
+// The link's mass and inertia; a physical inertia tensor is positive definite (and its moments
+// obey the triangle inequality), anything else makes the dynamics meaningless (NaN trials).
+void read_inertia(const urdf::Link& link, LinkSpec& l, const std::string& origin) {
+  if (!link.inertial || !(link.inertial->mass > 0) || !std::isfinite(link.inertial->mass))
+    throw ModelError(origin + ": link '" + l.name + "' has no positive mass");
+  const auto& in = *link.inertial;
+  l.mass = in.mass;
+  l.inertial = to_isometry(in.origin);
+  l.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(l.inertia).eigenvalues();
+  if (!l.inertia.allFinite() || !(m.minCoeff() > 0) || m[2] > m[0] + m[1] + 1e-12 * m[2]) {
+    throw ModelError(origin + ": link '" + l.name + "' has an inertia that is not a physical one (principal moments " +
+                     std::to_string(m[0]) + ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")");
+  }
+}
+
+// The link's collision shapes: boxes, spheres and cylinders of positive size.
+void read_shapes(const urdf::Link& link, LinkSpec& l, const std::string& origin) {
+  for (const auto& c : link.collision_array) {
+    if (!c || !c->geometry) continue;
+    ShapeSpec s;
+    s.origin = to_isometry(c->origin);
+    switch (c->geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+        s.kind = ShapeSpec::Kind::box;
+        s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        s.kind = ShapeSpec::Kind::sphere;
+        s.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+        break;
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+        s.kind = ShapeSpec::Kind::cylinder;
+        s.radius = cy.radius;
+        s.length = cy.length;
+        break;
+      }
+      default:
+        throw ModelError(origin + ": link '" + l.name + "': only box, sphere and cylinder collisions are supported");
+    }
+    const bool sized = s.kind == ShapeSpec::Kind::box ? (s.size.array() > 0).all() && s.size.allFinite()
+                       : s.kind == ShapeSpec::Kind::sphere
+                           ? s.radius > 0 && std::isfinite(s.radius)
+                           : s.radius > 0 && s.length > 0 && std::isfinite(s.radius) && std::isfinite(s.length);
+    if (!sized) throw ModelError(origin + ": link '" + l.name + "' has a collision shape of zero or negative size");
+    l.shapes.push_back(s);
+  }
+}
+
+// A servo joint: revolute, with an axis and limits the AX-12A can reach.
+void read_servo_joint(const urdf::Joint& j, JointSpec& js, const std::string& origin) {
+  if (j.type != urdf::Joint::REVOLUTE) throw ModelError(origin + ": joint '" + j.name + "' must be revolute");
+  if (!j.limits) throw ModelError(origin + ": joint '" + j.name + "' has no <limit>");
+  js.name = j.name;
+  js.origin = to_isometry(j.parent_to_joint_origin_transform);
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  if (!axis.allFinite() || !(axis.norm() > 1e-9)) {
+    throw ModelError(origin + ": joint '" + j.name + "' has no axis (a zero or non-finite vector)");
+  }
+  js.axis = axis.normalized();
+  js.lower = j.limits->lower;
+  js.upper = j.limits->upper;
+  js.effort = j.limits->effort;
+  js.velocity = j.limits->velocity;
+  if (!(js.lower < js.upper)) throw ModelError(origin + ": joint '" + j.name + "' has lower >= upper limit");
+  // An AX-12A turns through 300 degrees: limits beyond +-150 degrees cannot be servo joints.
+  if (js.lower < -kServoHalfRange || js.upper > kServoHalfRange) {
+    throw ModelError(origin + ": joint '" + j.name + "' has limits beyond the servo's +-2.618 rad (+-150 deg)");
+  }
+}
+
+}  // namespace
+
 RobotModel parse_robot_model(const std::string& xml, const std::string& origin) {
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf) throw ModelError(origin + ": not a valid URDF (urdfdom could not parse it)");
@@ -70,87 +148,24 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
     LinkSpec l;
     l.name = item.link->name;
     l.parent = item.parent;
-    if (!item.link->inertial || !(item.link->inertial->mass > 0) || !std::isfinite(item.link->inertial->mass))
-      throw ModelError(origin + ": link '" + l.name + "' has no positive mass");
-    const auto& in = *item.link->inertial;
-    l.mass = in.mass;
-    l.inertial = to_isometry(in.origin);
-    l.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    // A physical inertia tensor is positive definite (and its moments obey the triangle
-    // inequality); anything else makes the dynamics meaningless (NaN trials).
-    {
-      const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(l.inertia).eigenvalues();
-      if (!l.inertia.allFinite() || !(m.minCoeff() > 0) || m[2] > m[0] + m[1] + 1e-12 * m[2]) {
-        throw ModelError(origin + ": link '" + l.name +
-                         "' has an inertia that is not a physical one (principal moments " + std::to_string(m[0]) +
-                         ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")");
-      }
-    }
-    for (const auto& c : item.link->collision_array) {
-      if (!c || !c->geometry) continue;
-      ShapeSpec s;
-      s.origin = to_isometry(c->origin);
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          s.kind = ShapeSpec::Kind::box;
-          s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
-          break;
-        }
-        case urdf::Geometry::SPHERE:
-          s.kind = ShapeSpec::Kind::sphere;
-          s.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
-          break;
-        case urdf::Geometry::CYLINDER: {
-          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
-          s.kind = ShapeSpec::Kind::cylinder;
-          s.radius = cy.radius;
-          s.length = cy.length;
-          break;
-        }
-        default:
-          throw ModelError(origin + ": link '" + l.name + "': only box, sphere and cylinder collisions are supported");
-      }
-      const bool sized = s.kind == ShapeSpec::Kind::box ? (s.size.array() > 0).all() && s.size.allFinite()
-                         : s.kind == ShapeSpec::Kind::sphere
-                             ? s.radius > 0 && std::isfinite(s.radius)
-                             : s.radius > 0 && s.length > 0 && std::isfinite(s.radius) && std::isfinite(s.length);
-      if (!sized) throw ModelError(origin + ": link '" + l.name + "' has a collision shape of zero or negative size");
-      l.shapes.push_back(s);
-    }
+    read_inertia(*item.link, l, origin);
+    read_shapes(*item.link, l, origin);
     const int index = static_cast<int>(model.links.size());
     if (item.joint) {
       const auto& j = *item.joint;
       auto slot = joint_slot.find(j.name);
       if (slot == joint_slot.end())
         throw ModelError(origin + ": joint '" + j.name + "' is not one of the nine servo joints");
-      if (j.type != urdf::Joint::REVOLUTE) throw ModelError(origin + ": joint '" + j.name + "' must be revolute");
-      if (!j.limits) throw ModelError(origin + ": joint '" + j.name + "' has no <limit>");
       JointSpec& js = model.joints[slot->second];
+      read_servo_joint(j, js, origin);
       seen[slot->second] = true;
-      js.name = j.name;
       js.parent_link = item.parent;
       js.child_link = index;
-      js.origin = to_isometry(j.parent_to_joint_origin_transform);
-      const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-      if (!axis.allFinite() || !(axis.norm() > 1e-9)) {
-        throw ModelError(origin + ": joint '" + j.name + "' has no axis (a zero or non-finite vector)");
-      }
-      js.axis = axis.normalized();
-      js.lower = j.limits->lower;
-      js.upper = j.limits->upper;
-      js.effort = j.limits->effort;
-      js.velocity = j.limits->velocity;
-      if (!(js.lower < js.upper)) throw ModelError(origin + ": joint '" + j.name + "' has lower >= upper limit");
-      // An AX-12A turns through 300 degrees: limits beyond +-150 degrees cannot be servo joints.
-      if (js.lower < -kServoHalfRange || js.upper > kServoHalfRange) {
-        throw ModelError(origin + ": joint '" + j.name + "' has limits beyond the servo's +-2.618 rad (+-150 deg)");
-      }
       l.joint = slot->second;
       l.zero_pose = model.links[item.parent].zero_pose * js.origin;
     }
     model.links.push_back(l);
-    // Children in reverse so they pop in document order.
+    // Children in reverse so they pop in the order urdfdom lists them.
     for (auto it = item.link->child_joints.rbegin(); it != item.link->child_joints.rend(); ++it) {
       const urdf::LinkConstSharedPtr child = urdf->getLink((*it)->child_link_name);
       stack.push_back({child, index, *it});
