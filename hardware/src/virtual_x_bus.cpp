@@ -328,109 +328,125 @@ void VirtualXBus::reply(VirtualXServo& s, std::uint8_t error, std::span<const st
   last_delays_us_ += s.return_delay_us();
 }
 
+namespace {
+
+// The little-endian 16-bit parameter at byte i.
+std::uint16_t u16(std::span<const std::uint8_t> params, std::size_t i) {
+  return static_cast<std::uint16_t>(params[i] | (params[i + 1] << 8));
+}
+
+}  // namespace
+
+void VirtualXBus::ping_reply(VirtualXServo& s, Bytes& out) {
+  const std::uint16_t model = s.model().model_number;
+  const std::uint8_t info[] = {static_cast<std::uint8_t>(model & 0xFF), static_cast<std::uint8_t>(model >> 8),
+                               static_cast<std::uint8_t>(s.value(6, 1))};
+  reply(s, 0, info, Answering::ping, out);
+}
+
+void VirtualXBus::read_reply(VirtualXServo& s, std::uint16_t address, std::uint16_t length, Bytes& out) {
+  std::uint8_t error = 0;
+  const auto data = s.read(address, length, &error);
+  reply(s, error, data ? std::span<const std::uint8_t>(*data) : std::span<const std::uint8_t>{}, Answering::read, out);
+}
+
 void VirtualXBus::handle(const protocol2::InstructionPacket& p, Bytes& out) {
   ++handled_;
-  using I = protocol2::Instruction;
-  const auto inst = static_cast<I>(p.instruction);
-  const std::span<const std::uint8_t> params(p.params);
-  auto u16 = [&](std::size_t i) { return static_cast<std::uint16_t>(params[i] | (params[i + 1] << 8)); };
-  auto ping_reply = [&](VirtualXServo& s) {
-    const std::uint16_t model = s.model().model_number;
-    const std::uint8_t info[] = {static_cast<std::uint8_t>(model & 0xFF), static_cast<std::uint8_t>(model >> 8),
-                                 static_cast<std::uint8_t>(s.value(6, 1))};
-    reply(s, 0, info, Answering::ping, out);
-  };
-  auto read_reply = [&](VirtualXServo& s, std::uint16_t address, std::uint16_t length) {
-    std::uint8_t error = 0;
-    const auto data = s.read(address, length, &error);
-    reply(s, error, data ? std::span<const std::uint8_t>(*data) : std::span<const std::uint8_t>{}, Answering::read,
-          out);
-  };
-
-  if (p.id == protocol2::kBroadcastId) {
-    switch (inst) {
-      case I::ping: {  // every servo answers, in order of id
-        std::vector<VirtualXServo*> order;
-        for (auto& s : servos_)
-          if (answers(s)) order.push_back(&s);
-        std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->id() < b->id(); });
-        for (auto* s : order) ping_reply(*s);
-        return;
-      }
-      case I::sync_read: {
-        if (params.size() < 4) return;
-        const std::uint16_t address = u16(0), length = u16(2);
-        for (std::size_t i = 4; i < params.size(); ++i)
-          if (VirtualXServo* s = servo(params[i]); s && answers(*s)) read_reply(*s, address, length);
-        return;
-      }
-      case I::bulk_read:
-        for (std::size_t i = 0; i + 5 <= params.size(); i += 5)
-          if (VirtualXServo* s = servo(params[i]); s && answers(*s)) read_reply(*s, u16(i + 1), u16(i + 3));
-        return;
-      case I::sync_write: {
-        if (params.size() < 4) return;
-        const std::uint16_t address = u16(0), length = u16(2);
-        if (length == 0) return;
-        for (std::size_t i = 4; i + 1 + length <= params.size(); i += 1u + length)
-          if (VirtualXServo* s = servo(params[i]); s && hears(*s)) s->write(address, params.subspan(i + 1, length));
-        return;
-      }
-      case I::bulk_write:
-        for (std::size_t i = 0; i + 5 <= params.size();) {
-          const std::uint16_t length = u16(i + 3);
-          if (i + 5 + length > params.size()) return;
-          if (VirtualXServo* s = servo(params[i]); s && hears(*s)) s->write(u16(i + 1), params.subspan(i + 5, length));
-          i += 5u + length;
-        }
-        return;
-      case I::write:
-        if (params.size() < 3) return;
-        for (auto& s : servos_)
-          if (hears(s)) s.write(u16(0), params.subspan(2));
-        return;
-      case I::action:
-        for (auto& s : servos_)
-          if (hears(s)) s.apply_registered();
-        return;
-      case I::reboot:
-        for (auto& s : servos_)
-          if (hears(s)) s.reboot();
-        return;
-      default: return;  // broadcasts are not answered
-    }
-  }
+  if (p.id == protocol2::kBroadcastId) return handle_broadcast(p, out);
   VirtualXServo* s = servo(p.id);
   if (!s || !answers(*s)) return;
-  switch (inst) {
-    case I::ping: return ping_reply(*s);
-    case I::read:
-      if (params.size() != 4) return reply(*s, kLength, {}, Answering::read, out);
-      return read_reply(*s, u16(0), u16(2));
+  handle_one(*s, p, out);
+}
+
+void VirtualXBus::handle_broadcast(const protocol2::InstructionPacket& p, Bytes& out) {
+  using I = protocol2::Instruction;
+  const std::span<const std::uint8_t> params(p.params);
+  switch (static_cast<I>(p.instruction)) {
+    case I::ping: {  // every servo answers, in order of id
+      std::vector<VirtualXServo*> order;
+      for (auto& s : servos_)
+        if (answers(s)) order.push_back(&s);
+      std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->id() < b->id(); });
+      for (auto* s : order) ping_reply(*s, out);
+      return;
+    }
+    case I::sync_read: {
+      if (params.size() < 4) return;
+      const std::uint16_t address = u16(params, 0), length = u16(params, 2);
+      for (std::size_t i = 4; i < params.size(); ++i)
+        if (VirtualXServo* s = servo(params[i]); s && answers(*s)) read_reply(*s, address, length, out);
+      return;
+    }
+    case I::bulk_read:
+      for (std::size_t i = 0; i + 5 <= params.size(); i += 5)
+        if (VirtualXServo* s = servo(params[i]); s && answers(*s))
+          read_reply(*s, u16(params, i + 1), u16(params, i + 3), out);
+      return;
+    case I::sync_write: {
+      if (params.size() < 4) return;
+      const std::uint16_t address = u16(params, 0), length = u16(params, 2);
+      if (length == 0) return;
+      for (std::size_t i = 4; i + 1 + length <= params.size(); i += 1u + length)
+        if (VirtualXServo* s = servo(params[i]); s && hears(*s)) s->write(address, params.subspan(i + 1, length));
+      return;
+    }
+    case I::bulk_write:
+      for (std::size_t i = 0; i + 5 <= params.size();) {
+        const std::uint16_t length = u16(params, i + 3);
+        if (i + 5 + length > params.size()) return;
+        if (VirtualXServo* s = servo(params[i]); s && hears(*s))
+          s->write(u16(params, i + 1), params.subspan(i + 5, length));
+        i += 5u + length;
+      }
+      return;
     case I::write:
-      if (params.size() < 3) return reply(*s, kLength, {}, Answering::other, out);
-      return reply(*s, s->write(u16(0), params.subspan(2)), {}, Answering::other, out);
+      if (params.size() < 3) return;
+      for (auto& s : servos_)
+        if (hears(s)) s.write(u16(params, 0), params.subspan(2));
+      return;
+    case I::action:
+      for (auto& s : servos_)
+        if (hears(s)) s.apply_registered();
+      return;
+    case I::reboot:
+      for (auto& s : servos_)
+        if (hears(s)) s.reboot();
+      return;
+    default: return;  // broadcasts are not answered
+  }
+}
+
+void VirtualXBus::handle_one(VirtualXServo& s, const protocol2::InstructionPacket& p, Bytes& out) {
+  using I = protocol2::Instruction;
+  const std::span<const std::uint8_t> params(p.params);
+  switch (static_cast<I>(p.instruction)) {
+    case I::ping: return ping_reply(s, out);
+    case I::read:
+      if (params.size() != 4) return reply(s, kLength, {}, Answering::read, out);
+      return read_reply(s, u16(params, 0), u16(params, 2), out);
+    case I::write:
+      if (params.size() < 3) return reply(s, kLength, {}, Answering::other, out);
+      return reply(s, s.write(u16(params, 0), params.subspan(2)), {}, Answering::other, out);
     case I::reg_write:
-      if (params.size() < 3) return reply(*s, kLength, {}, Answering::other, out);
-      s->set_registered(u16(0), Bytes(params.begin() + 2, params.end()));
-      return reply(*s, 0, {}, Answering::other, out);
-    case I::action: s->apply_registered(); return reply(*s, 0, {}, Answering::other, out);
+      if (params.size() < 3) return reply(s, kLength, {}, Answering::other, out);
+      s.set_registered(u16(params, 0), Bytes(params.begin() + 2, params.end()));
+      return reply(s, 0, {}, Answering::other, out);
+    case I::action: s.apply_registered(); return reply(s, 0, {}, Answering::other, out);
     case I::factory_reset: {
-      if (params.size() != 1) return reply(*s, kLength, {}, Answering::other, out);
+      if (params.size() != 1) return reply(s, kLength, {}, Answering::other, out);
       const auto scope = static_cast<protocol2::ResetScope>(params[0]);
       if (scope != protocol2::ResetScope::all && scope != protocol2::ResetScope::keep_id &&
           scope != protocol2::ResetScope::keep_id_and_baud)
-        return reply(*s, kRange, {}, Answering::other, out);
-      reply(*s, 0, {}, Answering::other,
-            out);  // answers first, then resets (the reply goes out at the old id and rate)
-      s->factory_reset(scope);
+        return reply(s, kRange, {}, Answering::other, out);
+      reply(s, 0, {}, Answering::other, out);  // answers first, then resets (the reply goes out at the old id and rate)
+      s.factory_reset(scope);
       return;
     }
     case I::reboot:
-      reply(*s, 0, {}, Answering::other, out);
-      s->reboot();
+      reply(s, 0, {}, Answering::other, out);
+      s.reboot();
       return;
-    default: return reply(*s, kInstruction, {}, Answering::other, out);
+    default: return reply(s, kInstruction, {}, Answering::other, out);
   }
 }
 

@@ -90,6 +90,10 @@ class VirtualXBus {
 
  private:
   void handle(const protocol2::InstructionPacket& p, protocol2::Bytes& out);
+  void handle_broadcast(const protocol2::InstructionPacket& p, protocol2::Bytes& out);
+  void handle_one(VirtualXServo& s, const protocol2::InstructionPacket& p, protocol2::Bytes& out);
+  void ping_reply(VirtualXServo& s, protocol2::Bytes& out);
+  void read_reply(VirtualXServo& s, std::uint16_t address, std::uint16_t length, protocol2::Bytes& out);
   // What a reply answers decides whether Status Return Level lets it out (1: pings and reads).
   enum class Answering { ping, read, other };
   void reply(VirtualXServo& s, std::uint8_t error, std::span<const std::uint8_t> params, Answering what,
