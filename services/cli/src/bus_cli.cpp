@@ -81,14 +81,8 @@ std::string now_text() {
   return fmt::format("{:%Y-%m-%d %H:%M:%S} UTC", fmt::gmtime(std::time(nullptr)));
 }
 
-}  // namespace
-
-void add_bus_commands(CLI::App& app, int& status) {
-  auto* bus = app.add_subcommand(
-      "bus", "Set up a Dynamixel bus (AX-12A or X series): scan, set-id, set-baud, calibrate, monitor (serial only)");
-  bus->require_subcommand(1);
-
-  // scan
+// `taugait bus scan`
+void add_scan_command(CLI::App* bus, int& status) {
   auto so = std::make_shared<BusOptions>();
   auto bauds = std::make_shared<std::vector<unsigned>>();
   auto all_bauds = std::make_shared<bool>(false);
@@ -147,8 +141,10 @@ void add_bus_commands(CLI::App& app, int& status) {
     std::cout << found.size() << " servo(s) on " << c.port << "\n";
     status = found.empty() ? 1 : 0;
   });
+}
 
-  // set-id
+// `taugait bus set-id`
+void add_set_id_command(CLI::App* bus, int& status) {
   auto io = std::make_shared<BusOptions>();
   auto from = std::make_shared<int>(1), to = std::make_shared<int>(-1);
   auto* set_id = bus->add_subcommand("set-id", "Renumber one servo (new servos ship as id 1: connect one at a time)");
@@ -165,8 +161,10 @@ void add_bus_commands(CLI::App& app, int& status) {
     std::cout << "servo " << *from << " is now id " << *to << "\n";
     status = 0;
   });
+}
 
-  // set-baud
+// `taugait bus set-baud`
+void add_set_baud_command(CLI::App* bus, int& status) {
   auto bo = std::make_shared<BusOptions>();
   auto id = std::make_shared<int>(1);
   auto new_baud = std::make_shared<unsigned>(0);
@@ -180,8 +178,10 @@ void add_bus_commands(CLI::App& app, int& status) {
     std::cout << "servo " << *id << " now talks at " << *new_baud << " bps\n";
     status = 0;
   });
+}
 
-  // calibrate
+// `taugait bus calibrate`
+void add_calibrate_command(CLI::App* bus, int& status) {
   auto co = std::make_shared<BusOptions>();
   auto out = std::make_shared<std::string>();
   auto yes = std::make_shared<bool>(false);
@@ -238,8 +238,10 @@ void add_bus_commands(CLI::App& app, int& status) {
     std::cout << "written to " << *out << "\n";
     status = 0;
   });
+}
 
-  // monitor
+// `taugait bus monitor`
+void add_monitor_command(CLI::App* bus, int& status) {
   auto mo = std::make_shared<BusOptions>();
   auto rate = std::make_shared<double>(5.0);
   auto count = std::make_shared<int>(0);
@@ -285,6 +287,20 @@ void add_bus_commands(CLI::App& app, int& status) {
     }
     status = 0;
   });
+}
+
+}  // namespace
+
+void add_bus_commands(CLI::App& app, int& status) {
+  auto* bus = app.add_subcommand(
+      "bus", "Set up a Dynamixel bus (AX-12A or X series): scan, set-id, set-baud, calibrate, monitor (serial only)");
+  bus->require_subcommand(1);
+
+  add_scan_command(bus, status);
+  add_set_id_command(bus, status);
+  add_set_baud_command(bus, status);
+  add_calibrate_command(bus, status);
+  add_monitor_command(bus, status);
 }
 
 }  // namespace taugait::cli
