@@ -346,50 +346,47 @@ int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
   return analyze(dir);
 }
 
-}  // namespace
+// The options `experiment run` and `experiment paper` share.
+void add_study_options(CLI::App* p, const std::shared_ptr<StudyOptions>& o) {
+  CLI::Option* resume =
+      p->add_option("--resume", o->resume, "Continue the study in this directory (finished runs are kept)")
+          ->check(CLI::ExistingDirectory);
+  p->add_option("--runs", o->runs, "Runs per method [default: the experiment's]")
+      ->check(CLI::Range(1, 1000))
+      ->excludes(resume);
+  p->add_option("--generations", o->generations,
+                "Generations per run [default: the experiment's; with --resume it extends the study]")
+      ->check(CLI::Range(1, 100000));
+  p->add_option("--population", o->population, "Genomes per generation [default: the experiment's]")
+      ->check(CLI::Range(2, 100000))
+      ->excludes(resume);
+  p->add_option("--seed", o->seed, "Seed of run 1 (run k uses seed + k - 1, the same for every method)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(resume);
+  p->add_option("--workers", o->workers,
+                "Evaluation worker processes on this host (0: only workers started elsewhere, e.g. on other hosts)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  p->add_option("--parallel-runs", o->parallel_runs,
+                "Evolution services at once (2 keeps the workers busy through each generation's tail)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  p->add_option("--neat", o->neat_config, "Base NEAT parameters [default: the experiment's, in configs/neat/]")
+      ->check(CLI::ExistingFile)
+      ->excludes(resume);
+  p->add_option("--config-dir", o->config_dir,
+                "Base robot, sim and substrate configs, and experiments/ [default: the built-in configs/]")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(resume);
+  p->add_option("--out", o->out, "Study directory [default: studies/<experiment>-s<seed>]")->excludes(resume);
+  p->add_flag("--allow-other-binary", o->allow_other_binary,
+              "With --resume: go on although the study was begun by another binary (each run's run.yaml records "
+              "its sessions' binaries)")
+      ->needs(resume);
+}
 
-void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) {
-  auto* e = app.add_subcommand("experiment", "Studies over many runs: the seed paper's experiment and its report");
-  e->require_subcommand(1);
-
-  // `run NAME|FILE` runs any experiment; `paper` is `run paper`, the seed paper's own study.
-  auto add_study = [&](CLI::App* p, const std::shared_ptr<StudyOptions>& o) {
-    CLI::Option* resume =
-        p->add_option("--resume", o->resume, "Continue the study in this directory (finished runs are kept)")
-            ->check(CLI::ExistingDirectory);
-    p->add_option("--runs", o->runs, "Runs per method [default: the experiment's]")
-        ->check(CLI::Range(1, 1000))
-        ->excludes(resume);
-    p->add_option("--generations", o->generations,
-                  "Generations per run [default: the experiment's; with --resume it extends the study]")
-        ->check(CLI::Range(1, 100000));
-    p->add_option("--population", o->population, "Genomes per generation [default: the experiment's]")
-        ->check(CLI::Range(2, 100000))
-        ->excludes(resume);
-    p->add_option("--seed", o->seed, "Seed of run 1 (run k uses seed + k - 1, the same for every method)")
-        ->check(CLI::NonNegativeNumber)
-        ->excludes(resume);
-    p->add_option("--workers", o->workers,
-                  "Evaluation worker processes on this host (0: only workers started elsewhere, e.g. on other hosts)")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 256));
-    p->add_option("--parallel-runs", o->parallel_runs,
-                  "Evolution services at once (2 keeps the workers busy through each generation's tail)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 64));
-    p->add_option("--neat", o->neat_config, "Base NEAT parameters [default: the experiment's, in configs/neat/]")
-        ->check(CLI::ExistingFile)
-        ->excludes(resume);
-    p->add_option("--config-dir", o->config_dir,
-                  "Base robot, sim and substrate configs, and experiments/ [default: the built-in configs/]")
-        ->check(CLI::ExistingDirectory)
-        ->excludes(resume);
-    p->add_option("--out", o->out, "Study directory [default: studies/<experiment>-s<seed>]")->excludes(resume);
-    p->add_flag("--allow-other-binary", o->allow_other_binary,
-                "With --resume: go on although the study was begun by another binary (each run's run.yaml records "
-                "its sessions' binaries)")
-        ->needs(resume);
-  };
+// `run NAME|FILE` runs any experiment; `paper` is `run paper`, the seed paper's own study.
+void add_run_commands(CLI::App* e, CommonOptions& common, int& status) {
   auto run_options = std::make_shared<StudyOptions>();
   run_options->experiment.clear();
   auto* run = e->add_subcommand(
@@ -398,7 +395,7 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
       "analysis, figures and report.md; the study keeps its own copy of every config it changed or used");
   run->add_option("experiment", run_options->experiment,
                   "paper, free-rhythm, uncapped, tau-zero, speciation-control, ... or an experiment file");
-  add_study(run, run_options);
+  add_study_options(run, run_options);
   run->callback([&, run_options] {
     if (run_options->experiment.empty() == run_options->resume.empty())
       throw CLI::ValidationError("experiment run", "give an experiment to begin, or --resume DIR, not both");
@@ -409,9 +406,11 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
       "paper",
       "HyperNEAT vs tau-HyperNEAT as in the paper (Table 1): `experiment run paper`, runs x 2 methods on shared "
       "workers, then the analysis, figures (Fig. 5-8) and report.md");
-  add_study(paper, paper_options);
+  add_study_options(paper, paper_options);
   paper->callback([&, paper_options] { status = run_study(common.dds, *paper_options); });
+}
 
+void add_analyze_command(CLI::App* e, int& status) {
   auto dir = std::make_shared<std::string>();
   auto animations = std::make_shared<bool>(false);
   auto* a = e->add_subcommand("analyze", "Recompute a study's analysis, figures and report.md from its runs");
@@ -419,6 +418,9 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   a->add_flag("--animations", *animations,
               "Also animate each method's best champion walking (headless Chromium and ffmpeg, about 30 s each)");
   a->callback([&, dir, animations] { status = analyze(*dir, *animations); });
+}
+
+void add_robustness_command(CLI::App* e, int& status) {
   auto robust = std::make_shared<ex::RobustnessOptions>();
   auto robust_dir = std::make_shared<std::string>();
   auto* r = e->add_subcommand("robustness",
@@ -445,6 +447,9 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
               << " genomes: " << ex::write_robustness_report(*robust_dir, result).string() << "\n";
     status = 0;
   });
+}
+
+void add_ablate_command(CLI::App* e, int& status) {
   auto ablation = std::make_shared<ex::AblationOptions>();
   auto ablation_dir = std::make_shared<std::string>();
   auto* ab = e->add_subcommand("ablate",
@@ -475,6 +480,17 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
               << " champion scorings: " << ex::write_ablation_report(*ablation_dir, result).string() << "\n";
     status = 0;
   });
+}
+
+}  // namespace
+
+void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) {
+  auto* e = app.add_subcommand("experiment", "Studies over many runs: the seed paper's experiment and its report");
+  e->require_subcommand(1);
+  add_run_commands(e, common, status);
+  add_analyze_command(e, status);
+  add_robustness_command(e, status);
+  add_ablate_command(e, status);
   add_transfer_command(e, common, status);
 }
 
