@@ -101,7 +101,10 @@ bool host_allowed(const std::string& host, const ServerOptions& options) {
   return std::find(options.allowed_hosts.begin(), options.allowed_hosts.end(), name) != options.allowed_hosts.end();
 }
 
-struct ViewServer::Impl {
+namespace {
+
+// What the server's handlers share (ViewServer::Impl is this).
+struct ServerState {
   ViewModel& model;
   PageData page;
   ServerOptions options;
@@ -109,21 +112,19 @@ struct ViewServer::Impl {
   std::atomic<bool> listen_returned{false};
   std::atomic<int> open_streams{0};
 
-  Impl(ViewModel& m, PageData p, ServerOptions o) : model(m), page(std::move(p)), options(std::move(o)) {}
+  ServerState(ViewModel& m, PageData p, ServerOptions o) : model(m), page(std::move(p)), options(std::move(o)) {}
 };
 
-ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
-    : impl_(std::make_unique<Impl>(model, std::move(page), std::move(options))) {
-  auto& server = impl_->server;
-  Impl* impl = impl_.get();
-  ServerCounters* counters = &counters_;
+// Threads, timeouts, the Host check (DNS rebinding) and the socket options.
+void configure_connections(ServerState* impl, ServerCounters* counters) {
+  auto& server = impl->server;
   // Each open page holds one thread for its stream: the queue grows, and streams are capped.
   server.new_task_queue = [] { return new ElasticTaskQueue; };
   server.set_keep_alive_max_count(100);
-  const auto client_timeout = std::chrono::milliseconds(impl_->options.client_timeout_ms);
+  const auto client_timeout = std::chrono::milliseconds(impl->options.client_timeout_ms);
   server.set_read_timeout(client_timeout);
   server.set_write_timeout(client_timeout);
-  server.set_keep_alive_timeout(std::max<time_t>(1, impl_->options.client_timeout_ms / 1000));
+  server.set_keep_alive_timeout(std::max<time_t>(1, impl->options.client_timeout_ms / 1000));
   server.set_pre_routing_handler([impl, counters](const httplib::Request& req, httplib::Response& res) {
     const std::string host = req.get_header_value("Host");
     if (host_allowed(host, impl->options)) return httplib::Server::HandlerResponse::Unhandled;
@@ -140,7 +141,11 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
+}
 
+// The page, its assets, the robot and the config or replay it shows.
+void add_page_routes(ServerState* impl, ServerCounters* counters) {
+  auto& server = impl->server;
   // httplib's routes are regular expressions: the paths' dots are escaped so they match only dots.
   auto exactly = [](std::string_view path) {
     std::string re;
@@ -169,7 +174,11 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
     }
     res.set_content(*impl->page.replay_json, "application/json");
   });
-  server.Get("/events", [impl, counters](const httplib::Request&, httplib::Response& res) {
+}
+
+// /events: the model's events as a server-sent event stream, rate-limited, streams capped.
+void add_event_stream(ServerState* impl, ServerCounters* counters) {
+  impl->server.Get("/events", [impl, counters](const httplib::Request&, httplib::Response& res) {
     if (impl->open_streams.fetch_add(1) >= impl->options.max_streams) {
       --impl->open_streams;
       ++counters->streams_refused;
@@ -215,6 +224,10 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
           ++counters->streams_closed;
         });
   });
+}
+
+// Every other method refused, unknown routes named, requests counted, exceptions answered 500.
+void add_refusals_and_logging(httplib::Server& server, ServerCounters* counters) {
   // Everything else: a clear refusal (no directory listing, no files from disk).
   auto refuse_method = [counters](const httplib::Request& req, httplib::Response& res) {
     ++counters->refused;
@@ -249,6 +262,23 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
     res.status = 500;
     res.set_content("taugait view: " + what + "\n", "text/plain");
   });
+}
+
+}  // namespace
+
+struct ViewServer::Impl : ServerState {
+  using ServerState::ServerState;
+};
+
+ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
+    : impl_(std::make_unique<Impl>(model, std::move(page), std::move(options))) {
+  auto& server = impl_->server;
+  Impl* impl = impl_.get();
+  ServerCounters* counters = &counters_;
+  configure_connections(impl, counters);
+  add_page_routes(impl, counters);
+  add_event_stream(impl, counters);
+  add_refusals_and_logging(server, counters);
 
   const auto& o = impl_->options;
   port_ = o.port == 0 ? server.bind_to_any_port(o.bind) : (server.bind_to_port(o.bind, o.port) ? o.port : -1);
