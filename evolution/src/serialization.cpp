@@ -480,29 +480,10 @@ std::string checked_checkpoint_body(const std::string& text, const std::string& 
 }
 }  // namespace
 
-Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) {
-  const std::string body = checked_checkpoint_body(text, origin);
-  const YAML::Node root = load_yaml(body, origin);
-  Reader r{origin};
-  if (!root.IsMap() || !root["taugait_checkpoint"]) r.fail("taugait_checkpoint", "missing: not a taugait checkpoint");
-  const int version = r.integer<int>(root["taugait_checkpoint"], "taugait_checkpoint");
-  if (version != kCheckpointVersion)
-    r.fail("taugait_checkpoint", "version " + std::to_string(version) + " is not supported");
-  Checkpoint cp;
-  cp.config = parse_neat_config(r.text(r.need(root, "config", ""), "config"), origin + ": config");
-  auto& st = cp.state;
-  st.generation = r.integer<std::uint32_t>(r.need(root, "generation", ""), "generation");
-  st.num_inputs = r.integer<std::uint32_t>(r.need(root, "inputs", ""), "inputs");
-  st.num_outputs = r.integer<std::uint32_t>(r.need(root, "outputs", ""), "outputs");
-  try {
-    set_rng_state(st.rng, r.text(r.need(root, "rng", ""), "rng"));
-  } catch (const std::invalid_argument& e) {
-    r.fail("rng", e.what());
-  }
-  st.next_genome_id = r.integer<std::uint64_t>(r.need(root, "next_genome_id", ""), "next_genome_id");
-  st.next_species_id = r.integer<std::uint32_t>(r.need(root, "next_species_id", ""), "next_species_id");
-  st.threshold = r.real(r.need(root, "threshold", ""), "threshold");
-  const auto inn = r.need(root, "innovations", "");
+namespace {
+
+// The innovation record: every link's innovation number (each once) and every split's node.
+InnovationRecord read_innovations(const Reader& r, const YAML::Node& inn) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint64_t> conns;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> splits;
   std::set<std::uint64_t> innovation_numbers;
@@ -526,36 +507,34 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     splits[{r.integer<std::uint32_t>(sl[i][0], p), r.integer<std::uint32_t>(sl[i][1], p)}] =
         r.integer<std::uint32_t>(sl[i][2], p);
   }
-  st.innovations = InnovationRecord::restore(
+  return InnovationRecord::restore(
       r.integer<std::uint32_t>(r.need(inn, "next_node", "innovations"), "innovations.next_node"),
       r.integer<std::uint64_t>(r.need(inn, "next_innovation", "innovations"), "innovations.next_innovation"),
       std::move(conns), std::move(splits));
-  auto check_against_record = [&](const Genome& g, const std::string& p) {
-    if (g.num_inputs != st.num_inputs || g.num_outputs != st.num_outputs)
-      r.fail(p, "input/output counts differ from the run's");
-    if (g.id >= st.next_genome_id) r.fail(p, "genome id " + std::to_string(g.id) + " is not below next_genome_id");
-    for (const auto& c : g.connections) {
-      const auto* known = st.innovations.find_connection(c.source, c.target);
-      if (!known || *known != c.innovation) {
-        r.fail(p, "connection " + std::to_string(c.source) + " -> " + std::to_string(c.target) +
-                      " does not match the innovation record");
-      }
+}
+
+// A genome of the population agrees with the run: its counts, its id below next_genome_id, its
+// links and nodes in the innovation record.
+void check_against_record(const Reader& r, const PopulationState& st, const Genome& g, const std::string& p) {
+  if (g.num_inputs != st.num_inputs || g.num_outputs != st.num_outputs)
+    r.fail(p, "input/output counts differ from the run's");
+  if (g.id >= st.next_genome_id) r.fail(p, "genome id " + std::to_string(g.id) + " is not below next_genome_id");
+  for (const auto& c : g.connections) {
+    const auto* known = st.innovations.find_connection(c.source, c.target);
+    if (!known || *known != c.innovation) {
+      r.fail(p, "connection " + std::to_string(c.source) + " -> " + std::to_string(c.target) +
+                    " does not match the innovation record");
     }
-    for (const auto& n : g.nodes) {
-      if (n.id >= st.innovations.next_node_id())
-        r.fail(p, "node " + std::to_string(n.id) + " is beyond the innovation record");
-    }
-  };
-  const auto gl = r.list(r.need(root, "genomes", ""), "genomes");
-  std::set<std::uint64_t> ids;
-  for (std::size_t i = 0; i < gl.size(); ++i) {
-    const std::string p = "genomes[" + std::to_string(i) + "]";
-    Genome g = r.genome(gl[i], p);
-    check_against_record(g, p);
-    if (!ids.insert(g.id).second) r.fail(p, "duplicate genome id " + std::to_string(g.id));
-    st.genomes.push_back(std::move(g));
   }
-  if (st.genomes.empty()) r.fail("genomes", "the population is empty");
+  for (const auto& n : g.nodes) {
+    if (n.id >= st.innovations.next_node_id())
+      r.fail(p, "node " + std::to_string(n.id) + " is beyond the innovation record");
+  }
+}
+
+// The species: each member a genome of the population (`ids`), every genome in exactly one.
+std::vector<Species> read_species(const Reader& r, const YAML::Node& root, const std::set<std::uint64_t>& ids) {
+  std::vector<Species> out;
   std::set<std::uint64_t> assigned;
   const auto spl = r.list(r.need(root, "species", ""), "species");
   for (std::size_t i = 0; i < spl.size(); ++i) {
@@ -573,17 +552,15 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
       s.members.push_back(id);
     }
     s.representative = r.genome(r.need(spl[i], "representative", p), p + ".representative");
-    st.species.push_back(std::move(s));
+    out.push_back(std::move(s));
   }
   if (assigned.size() != ids.size()) r.fail("species", "some genomes belong to no species");
-  if (root["champion"]) {
-    const auto c = root["champion"];
-    ChampionRecord ch;
-    ch.fitness = r.real(r.need(c, "fitness", "champion"), "champion.fitness");
-    ch.generation = r.integer<std::uint32_t>(r.need(c, "generation", "champion"), "champion.generation");
-    ch.genome = r.genome(r.need(c, "genome", "champion"), "champion.genome");
-    st.champion = std::move(ch);
-  }
+  return out;
+}
+
+// One row of statistics per finished generation.
+std::vector<GenerationStats> read_history(const Reader& r, const YAML::Node& root) {
+  std::vector<GenerationStats> out;
   const auto hl = r.list(r.need(root, "history", ""), "history");
   for (std::size_t i = 0; i < hl.size(); ++i) {
     const std::string p = "history[" + std::to_string(i) + "]";
@@ -599,8 +576,56 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     h.threshold = r.real(hl[i][7], p);
     h.mean_connections = r.real(hl[i][8], p);
     h.mean_hidden = r.real(hl[i][9], p);
-    st.history.push_back(h);
+    out.push_back(h);
   }
+  return out;
+}
+
+}  // namespace
+
+Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) {
+  const std::string body = checked_checkpoint_body(text, origin);
+  const YAML::Node root = load_yaml(body, origin);
+  Reader r{origin};
+  if (!root.IsMap() || !root["taugait_checkpoint"]) r.fail("taugait_checkpoint", "missing: not a taugait checkpoint");
+  const int version = r.integer<int>(root["taugait_checkpoint"], "taugait_checkpoint");
+  if (version != kCheckpointVersion)
+    r.fail("taugait_checkpoint", "version " + std::to_string(version) + " is not supported");
+  Checkpoint cp;
+  cp.config = parse_neat_config(r.text(r.need(root, "config", ""), "config"), origin + ": config");
+  auto& st = cp.state;
+  st.generation = r.integer<std::uint32_t>(r.need(root, "generation", ""), "generation");
+  st.num_inputs = r.integer<std::uint32_t>(r.need(root, "inputs", ""), "inputs");
+  st.num_outputs = r.integer<std::uint32_t>(r.need(root, "outputs", ""), "outputs");
+  try {
+    set_rng_state(st.rng, r.text(r.need(root, "rng", ""), "rng"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("rng", e.what());
+  }
+  st.next_genome_id = r.integer<std::uint64_t>(r.need(root, "next_genome_id", ""), "next_genome_id");
+  st.next_species_id = r.integer<std::uint32_t>(r.need(root, "next_species_id", ""), "next_species_id");
+  st.threshold = r.real(r.need(root, "threshold", ""), "threshold");
+  st.innovations = read_innovations(r, r.need(root, "innovations", ""));
+  const auto gl = r.list(r.need(root, "genomes", ""), "genomes");
+  std::set<std::uint64_t> ids;
+  for (std::size_t i = 0; i < gl.size(); ++i) {
+    const std::string p = "genomes[" + std::to_string(i) + "]";
+    Genome g = r.genome(gl[i], p);
+    check_against_record(r, st, g, p);
+    if (!ids.insert(g.id).second) r.fail(p, "duplicate genome id " + std::to_string(g.id));
+    st.genomes.push_back(std::move(g));
+  }
+  if (st.genomes.empty()) r.fail("genomes", "the population is empty");
+  st.species = read_species(r, root, ids);
+  if (root["champion"]) {
+    const auto c = root["champion"];
+    ChampionRecord ch;
+    ch.fitness = r.real(r.need(c, "fitness", "champion"), "champion.fitness");
+    ch.generation = r.integer<std::uint32_t>(r.need(c, "generation", "champion"), "champion.generation");
+    ch.genome = r.genome(r.need(c, "genome", "champion"), "champion.genome");
+    st.champion = std::move(ch);
+  }
+  st.history = read_history(r, root);
   return cp;
 }
 
