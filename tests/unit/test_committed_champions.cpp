@@ -1,0 +1,60 @@
+// Every committed champion, replayed in its run's own configs by this binary, scores the F and
+// distance its file stores, bit for bit: the simulator, the trial and the decoder have not moved
+// under the committed results. A run whose configs are the repository's own (not a copy kept
+// with its study) cannot be replayed this way and is counted apart.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/gait/gait.hpp>
+#include <taugait/gait/score.hpp>
+
+using namespace taugait;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource(TAUGAIT_SOURCE_DIR);
+
+// The run's config directory as its run.yaml names it, or empty when it lies outside the study
+// (the repository's configs, which have changed since).
+fs::path own_configs(const fs::path& run_dir) {
+  const YAML::Node run = YAML::LoadFile((run_dir / "run.yaml").string());
+  if (!run["config_dir"]) return {};
+  const fs::path configs = fs::weakly_canonical(run_dir / run["config_dir"].as<std::string>());
+  const fs::path study = fs::weakly_canonical(run_dir.parent_path());
+  const auto [end, _] = std::mismatch(study.begin(), study.end(), configs.begin(), configs.end());
+  return end == study.end() ? configs : fs::path();
+}
+
+}  // namespace
+
+TEST(CommittedChampions, ReplayToTheirStoredFitnessAndDistance) {
+  int replayed = 0, not_own = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(kSource / "docs/results")) {
+    if (entry.path().filename() != "champion.genome.yaml") continue;
+    const fs::path run_dir = entry.path().parent_path();
+    if (!fs::exists(run_dir / "run.yaml")) continue;  // a copy kept beside an analysis
+    const fs::path configs = own_configs(run_dir);
+    if (configs.empty()) {
+      ++not_own;
+      continue;
+    }
+    const evolution::GenomeFile file = evolution::load_genome(entry.path());
+    const gait::ChampionInfo stored = gait::read_champion_info(file, entry.path());
+    const gait::GaitSetup setup = gait::load_gait_setup(evolution::method_from_name(file.method), configs.string());
+    const gait::Score now = gait::score_of(gait::run_gait_trial(file.genome, setup));
+    const std::string what = entry.path().lexically_relative(kSource).string();
+    EXPECT_EQ(now.fitness, stored.score.fitness) << what;
+    EXPECT_EQ(now.distance, stored.score.distance) << what;
+    ++replayed;
+  }
+  std::cout << replayed << " champions replayed, " << not_own << " left out (configs not kept with the study)\n";
+  EXPECT_GE(replayed, 100);
+}
