@@ -112,7 +112,10 @@ std::unique_ptr<btCollisionShape> centred_shape(const ShapeSpec& s, const Eigen:
 
 }  // namespace
 
-struct BulletRobot::Impl {
+namespace {
+
+// The world of one robot and the ground, and what the robot's parts are (BulletRobot::Impl is this).
+struct RobotWorld {
   // One robot and the ground make at most a few dozen manifolds and algorithms; the default pools
   // of 4096 each are allocated and cleared for every world, 1.5 % of a trial (pools grow if needed).
   static btDefaultCollisionConstructionInfo small_pools() {
@@ -154,7 +157,7 @@ struct BulletRobot::Impl {
     return false;
   }
 
-  ~Impl() {
+  ~RobotWorld() {
     for (auto& c : limits) world.removeMultiBodyConstraint(c.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     world.removeCollisionObject(&ground);
@@ -165,10 +168,8 @@ struct BulletRobot::Impl {
   }
 };
 
-BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, const PhysicsParams& physics,
-                         double control_rate)
-    : impl_(std::make_unique<Impl>()), period_(1.0 / control_rate), dt_(period_ / physics.substeps) {
-  auto& w = impl_->world;
+// Gravity, the solver's settings and deterministic pair order.
+void configure_world(btMultiBodyDynamicsWorld& w, const PhysicsParams& physics) {
   w.setGravity(btVector3(0, 0, -physics.gravity));
   auto& si = w.getSolverInfo();
   si.m_numIterations = physics.solver_iterations;
@@ -183,23 +184,24 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
   // instead of m_erp). Off, limits and contacts use Baumgarte correction with their own ERP.
   si.m_splitImpulse = false;
   w.getDispatchInfo().m_deterministicOverlappingPairs = true;
+}
 
-  impl_->ground.setCollisionShape(&impl_->ground_shape);
-  impl_->ground.setFriction(physics.ground_friction);
-  impl_->ground.setRestitution(physics.restitution);
-  w.addCollisionObject(&impl_->ground, btBroadphaseProxy::StaticFilter,
+void add_ground(RobotWorld& impl, const PhysicsParams& physics) {
+  auto& w = impl.world;
+  impl.ground.setCollisionShape(&impl.ground_shape);
+  impl.ground.setFriction(physics.ground_friction);
+  impl.ground.setRestitution(physics.restitution);
+  w.addCollisionObject(&impl.ground, btBroadphaseProxy::StaticFilter,
                        btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+}
 
-  // Spawn so the lowest point is `spawn_clearance` above the ground.
-  Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
-  lift.translation().z() = physics.spawn_clearance - model.lowest_point();
-
+// The links as one btMultiBody, each about its principal axes (`pr`), spawned at `lift`.
+btMultiBody* add_multibody(RobotWorld& impl, const RobotModel& model, const std::vector<Principal>& pr,
+                           const PhysicsParams& physics, const Eigen::Isometry3d& lift) {
   const std::size_t n = model.links.size();
-  std::vector<Principal> pr(n);
-  for (std::size_t i = 0; i < n; ++i) pr[i] = principal(model.links[i]);
   // btMultiBody links are numbered 0..n-2 for URDF links 1..n-1 (the URDF root is the base).
   auto* mb = new btMultiBody(static_cast<int>(n - 1), model.links[0].mass, bt(pr[0].moments), false, false);
-  impl_->body = mb;
+  impl.body = mb;
   for (std::size_t i = 1; i < n; ++i) {
     const LinkSpec& l = model.links[i];
     const JointSpec& j = model.joints[l.joint];
@@ -214,7 +216,7 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
     mb->setupRevolute(static_cast<int>(i - 1), l.mass, bt(self.moments), l.parent - 1,
                       bt(Eigen::Quaterniond(rot_parent_to_this).normalized()), bt(axis), bt(parent_com_to_pivot),
                       bt(pivot_to_com), /*disableParentCollision=*/true);
-    impl_->link_of_joint[l.joint] = static_cast<int>(i - 1);
+    impl.link_of_joint[l.joint] = static_cast<int>(i - 1);
   }
   mb->setLinearDamping(physics.link_damping);
   mb->setAngularDamping(physics.link_damping);
@@ -223,10 +225,16 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
   mb->setMaxCoordinateVelocity(physics.max_joint_velocity);
   mb->finalizeMultiDof();
   mb->setBaseWorldTransform(bt(lift * pr[0].frame));
-  impl_->base_com_to_link = bt(Eigen::Isometry3d(pr[0].frame.inverse() * model.links[0].zero_pose));
-  w.addMultiBody(mb);
+  impl.base_com_to_link = bt(Eigen::Isometry3d(pr[0].frame.inverse() * model.links[0].zero_pose));
+  impl.world.addMultiBody(mb);
+  return mb;
+}
 
-  // Colliders: each link's shapes in one compound, placed relative to its principal COM frame.
+// Colliders: each link's shapes in one compound, placed relative to its principal COM frame.
+void add_colliders(RobotWorld& impl, btMultiBody* mb, const RobotModel& model, const std::vector<Principal>& pr,
+                   const PhysicsParams& physics, const Eigen::Isometry3d& lift) {
+  const std::size_t n = model.links.size();
+  auto& w = impl.world;
   std::vector<bool> has_child(n, false);
   for (std::size_t i = 1; i < n; ++i) has_child[model.links[i].parent] = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -236,7 +244,7 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
     if (l.shapes.size() == 1) {
       if (auto single = centred_shape(l.shapes[0], pr[i].frame.inverse() * l.zero_pose * l.shapes[0].origin)) {
         link_shape = single.get();
-        impl_->shapes.push_back(std::move(single));
+        impl.shapes.push_back(std::move(single));
       }
     }
     if (!link_shape) {
@@ -246,10 +254,10 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
         std::unique_ptr<btCollisionShape> shape = make_shape(s);
         shape->setMargin(physics.collision_margin);
         compound->addChildShape(bt(pr[i].frame.inverse() * l.zero_pose * s.origin), shape.get());
-        impl_->shapes.push_back(std::move(shape));
+        impl.shapes.push_back(std::move(shape));
       }
       link_shape = compound.get();
-      impl_->shapes.push_back(std::move(compound));
+      impl.shapes.push_back(std::move(compound));
     }
     link_shape->setMargin(physics.collision_margin);
     auto col = std::make_unique<btMultiBodyLinkCollider>(mb, static_cast<int>(i) - 1);
@@ -264,15 +272,34 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
     } else {
       mb->getLink(static_cast<int>(i) - 1).m_collider = col.get();
     }
-    if (l.joint < 0 || l.joint == 8) impl_->torso.push_back(col.get());  // root and midline child
-    if (foot) impl_->feet.push_back(col.get());
-    impl_->colliders.push_back(std::move(col));
+    if (l.joint < 0 || l.joint == 8) impl.torso.push_back(col.get());  // root and midline child
+    if (foot) impl.feet.push_back(col.get());
+    impl.colliders.push_back(std::move(col));
   }
+}
+
+}  // namespace
+
+struct BulletRobot::Impl : RobotWorld {};
+
+BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, const PhysicsParams& physics,
+                         double control_rate)
+    : impl_(std::make_unique<Impl>()), period_(1.0 / control_rate), dt_(period_ / physics.substeps) {
+  configure_world(impl_->world, physics);
+  add_ground(*impl_, physics);
+  // Spawn so the lowest point is `spawn_clearance` above the ground.
+  Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
+  lift.translation().z() = physics.spawn_clearance - model.lowest_point();
+
+  std::vector<Principal> pr(model.links.size());
+  for (std::size_t i = 0; i < pr.size(); ++i) pr[i] = principal(model.links[i]);
+  btMultiBody* mb = add_multibody(*impl_, model, pr, physics, lift);
+  add_colliders(*impl_, mb, model, pr, physics, lift);
   // Joint limits as unilateral constraints (rows only while violated).
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
     const JointSpec& js = model.joints[j];
     auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, impl_->link_of_joint[j], js.lower, js.upper);
-    w.addMultiBodyConstraint(c.get());
+    impl_->world.addMultiBodyConstraint(c.get());
     impl_->limits.push_back(std::move(c));
     servos_.emplace_back(servo, js.lower, js.upper);
   }
