@@ -34,6 +34,59 @@ std::string default_id() {
   return std::string(host) + "-" + std::to_string(getpid());
 }
 
+// The set-ups of the methods asked for, each loaded once, and the fingerprint of their configs.
+struct WorkerSetups {
+  std::string config_dir;
+  std::map<std::string, gait::GaitSetup> by_method;
+  // Announced, so that a service with other configs sends nothing; configs that cannot be read
+  // are announced unchecked ("") and every request then fails, naming the file.
+  std::optional<std::string> fingerprint;
+
+  const gait::GaitSetup& of(const std::string& method) {
+    auto it = by_method.find(method);
+    if (it == by_method.end())
+      it = by_method.emplace(method, gait::load_gait_setup(evolution::method_from_name(method), config_dir)).first;
+    return it->second;
+  }
+};
+
+// The request's trial, run as asked once the request is checked against this worker's configs;
+// an exception names what is wrong with it.
+sim::TrialResult run_requested_trial(const msg::EvaluationRequest& req, WorkerSetups& setups,
+                                     controller::DdsRobot* dds_robot) {
+  gait::GaitSetup setup = setups.of(req.genome().method().to_string());
+  // The request's trial must be one this worker can run as asked: a duration the trial
+  // config would accept, at the substrate's own tick rate (a forged 1e9 s would take the
+  // worker out for good; a rate of 0 or NaN would divide by it).
+  if (!std::isfinite(req.trial_duration()) || req.trial_duration() < 0.01 || req.trial_duration() > 3600) {
+    throw std::invalid_argument("trial_duration " + std::to_string(req.trial_duration()) +
+                                " s is outside 0.01..3600 s");
+  }
+  // The same problem as the service's, or no score at all (a fitness for other configs would
+  // be taken for this run's).
+  if (const std::string theirs = req.setup_fingerprint().to_string(); !theirs.empty()) {
+    if (!setups.fingerprint) setups.fingerprint = gait::setup_fingerprint(setups.config_dir);  // throws if unreadable
+    if (const std::string differ = gait::fingerprint_difference(*setups.fingerprint, theirs); !differ.empty()) {
+      throw std::invalid_argument("this worker's configs (" +
+                                  (setups.config_dir.empty() ? std::string("built-in") : setups.config_dir) +
+                                  ") differ from the service's: " + differ);
+    }
+  }
+  if (req.control_rate() != setup.layout.tick_rate) {
+    throw std::invalid_argument("control_rate " + std::to_string(req.control_rate()) +
+                                " Hz differs from the substrate's tick rate " + std::to_string(setup.layout.tick_rate) +
+                                " Hz");
+  }
+  setup.sim.trial.duration = req.trial_duration();
+  setup.sim.trial.control_rate = req.control_rate();
+  if (dds_robot) {
+    controller::ControllerCore core(setup);
+    core.offer(gait::from_msg(req.genome()), setup.method);
+    return controller::run_lockstep_trial(*dds_robot, core, setup.sim.trial);
+  }
+  return gait::run_gait_trial(gait::from_msg(req.genome()), setup);
+}
+
 }  // namespace
 
 int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
@@ -54,13 +107,10 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
       return 1;
     }
   }
-  // One set-up per method, loaded once; and the fingerprint of the configs they come from.
-  std::map<std::string, gait::GaitSetup> setups;
-  // Announced, so that a service with other configs sends nothing; configs that cannot be read
-  // are announced unchecked ("") and every request then fails, naming the file.
-  std::optional<std::string> fingerprint;
+  WorkerSetups setups;
+  setups.config_dir = o.config_dir;
   try {
-    fingerprint = gait::setup_fingerprint(o.config_dir);
+    setups.fingerprint = gait::setup_fingerprint(o.config_dir);
   } catch (const std::exception& e) {
     spdlog::warn("this worker's configs cannot be read ({}): every request will fail", e.what());
   }
@@ -76,7 +126,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
     s.host(host);
     s.capacity(1);
     s.completed(completed);
-    s.setup_fingerprint(fingerprint.value_or(""));
+    s.setup_fingerprint(setups.fingerprint.value_or(""));
     robot_dds::stamp_now(s.stamp_sec(), s.stamp_nanosec());
     status.write(s);
   };
@@ -92,43 +142,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
       const auto t0 = std::chrono::steady_clock::now();
       msg::EvaluationResult r = gait::reply_to(req, id);
       try {
-        const std::string method = req.genome().method().to_string();
-        auto it = setups.find(method);
-        if (it == setups.end())
-          it = setups.emplace(method, gait::load_gait_setup(evolution::method_from_name(method), o.config_dir)).first;
-        gait::GaitSetup setup = it->second;
-        // The request's trial must be one this worker can run as asked: a duration the trial
-        // config would accept, at the substrate's own tick rate (a forged 1e9 s would take the
-        // worker out for good; a rate of 0 or NaN would divide by it).
-        if (!std::isfinite(req.trial_duration()) || req.trial_duration() < 0.01 || req.trial_duration() > 3600) {
-          throw std::invalid_argument("trial_duration " + std::to_string(req.trial_duration()) +
-                                      " s is outside 0.01..3600 s");
-        }
-        // The same problem as the service's, or no score at all (a fitness for other configs would
-        // be taken for this run's).
-        if (const std::string theirs = req.setup_fingerprint().to_string(); !theirs.empty()) {
-          if (!fingerprint) fingerprint = gait::setup_fingerprint(o.config_dir);  // throws for unreadable configs
-          if (const std::string differ = gait::fingerprint_difference(*fingerprint, theirs); !differ.empty()) {
-            throw std::invalid_argument("this worker's configs (" + (o.config_dir.empty() ? "built-in" : o.config_dir) +
-                                        ") differ from the service's: " + differ);
-          }
-        }
-        if (req.control_rate() != setup.layout.tick_rate) {
-          throw std::invalid_argument("control_rate " + std::to_string(req.control_rate()) +
-                                      " Hz differs from the substrate's tick rate " +
-                                      std::to_string(setup.layout.tick_rate) + " Hz");
-        }
-        setup.sim.trial.duration = req.trial_duration();
-        setup.sim.trial.control_rate = req.control_rate();
-        sim::TrialResult t;
-        if (dds_robot) {
-          controller::ControllerCore core(setup);
-          core.offer(gait::from_msg(req.genome()), setup.method);
-          t = controller::run_lockstep_trial(*dds_robot, core, setup.sim.trial);
-        } else {
-          t = gait::run_gait_trial(gait::from_msg(req.genome()), setup);
-        }
-        gait::put_score(r, gait::score_of(t));
+        gait::put_score(r, gait::score_of(run_requested_trial(req, setups, dds_robot ? &*dds_robot : nullptr)));
       } catch (const std::exception& e) {
         ++refused;
         r.error(std::string(e.what()).substr(0, 255));
