@@ -32,6 +32,46 @@ namespace taugait::evolution_service {
 namespace fs = std::filesystem;
 namespace ev = evolution;
 
+namespace {
+
+// What rt/taugait/run_progress says after generation g (0-based) of a session begun at generation
+// `first` and `started`; `seconds` the generation's evaluation took.
+msg::RunProgress progress_message(const RunFile& run, const GenerationRecord& r, std::uint32_t g, std::uint32_t first,
+                                  std::chrono::steady_clock::time_point started, std::size_t evaluated,
+                                  double seconds) {
+  const ev::GenerationStats& st = r.stats;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double per_gen = elapsed / static_cast<double>(g + 1 - first);
+  msg::RunProgress p;
+  p.run_id(run.run_id);
+  p.method(run.method);
+  p.generation(g + 1);
+  p.generations(run.generations);
+  p.population(static_cast<std::uint32_t>(evaluated));
+  p.best_fitness(st.best);
+  p.mean_fitness(st.mean);
+  p.stddev_fitness(st.stddev);
+  p.best_fitness_ever(r.best_ever);
+  p.species(st.species);
+  p.evaluations_per_second(static_cast<double>(evaluated) / seconds);
+  p.elapsed(elapsed);
+  p.eta(per_gen * (run.generations - g - 1));
+  robot_dds::stamp_now(p.stamp_sec(), p.stamp_nanosec());
+  return p;
+}
+
+void log_dispatch(const DispatchTally& t) {
+  spdlog::info(
+      "dispatch: {} requests, {} re-dispatched, {} backup copies, {} duplicate and {} stale results ignored, {} for "
+      "other runs, {} implausible results rejected, {} workers lost, {} with other configs, {} unreachable; {} best "
+      "results re-scored here, {} contradicted (dispatch.yaml)",
+      t.dispatch.sent, t.dispatch.redispatched, t.dispatch.backups, t.dispatch.duplicates, t.dispatch.stale,
+      t.dispatch.foreign, t.dispatch.rejected, t.dispatch.workers_lost, t.dispatch.mismatched_workers,
+      t.dispatch.unreachable_workers, t.rescored, t.contradicted);
+}
+
+}  // namespace
+
 int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   EvolutionRun evolution_run(o);
   const RunFile& run = evolution_run.run();
@@ -115,41 +155,17 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
       champion_writer.write(c);
     }
     if (dds_evaluator) write_dispatch_file(dir, tally());
-    const ev::GenerationStats& st = r.stats;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const double per_gen = elapsed / static_cast<double>(g + 1 - first);
-    msg::RunProgress p;
-    p.run_id(run.run_id);
-    p.method(run.method);
-    p.generation(g + 1);
-    p.generations(run.generations);
-    p.population(static_cast<std::uint32_t>(outcomes.size()));
-    p.best_fitness(st.best);
-    p.mean_fitness(st.mean);
-    p.stddev_fitness(st.stddev);
-    p.best_fitness_ever(r.best_ever);
-    p.species(st.species);
-    p.evaluations_per_second(static_cast<double>(outcomes.size()) / seconds);
-    p.elapsed(elapsed);
-    p.eta(per_gen * (run.generations - g - 1));
-    robot_dds::stamp_now(p.stamp_sec(), p.stamp_nanosec());
-    progress.write(p);
+    progress.write(progress_message(run, r, g, first, started, outcomes.size(), seconds));
     spdlog::info("generation {}/{}: best {:.3f} mean {:.3f} (F_d {:.3f}, F_m {:.3f}), {} species, {:.1f} evaluations/s",
-                 g + 1, run.generations, st.best, st.mean, r.fitness_distance.best, r.fitness_frequency.best,
-                 st.species, static_cast<double>(outcomes.size()) / seconds);
+                 g + 1, run.generations, r.stats.best, r.stats.mean, r.fitness_distance.best, r.fitness_frequency.best,
+                 r.stats.species, static_cast<double>(outcomes.size()) / seconds);
   }
   if (o.plot) run_plot_script("plot_run.py", dir, dir / "plot.log");
   const bool complete = population->generation() >= run.generations;
   if (dds_evaluator) {
     const DispatchTally t = tally();
     write_dispatch_file(dir, t);
-    spdlog::info(
-        "dispatch: {} requests, {} re-dispatched, {} backup copies, {} duplicate and {} stale results ignored, {} for "
-        "other runs, {} implausible results rejected, {} workers lost, {} with other configs, {} unreachable; {} best "
-        "results re-scored here, {} contradicted (dispatch.yaml)",
-        t.dispatch.sent, t.dispatch.redispatched, t.dispatch.backups, t.dispatch.duplicates, t.dispatch.stale,
-        t.dispatch.foreign, t.dispatch.rejected, t.dispatch.workers_lost, t.dispatch.mismatched_workers,
-        t.dispatch.unreachable_workers, t.rescored, t.contradicted);
+    log_dispatch(t);
   }
   spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
                population->generation(), evolution_run.best_ever(), dir.string());
