@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Figures of a study directory (taugait experiment), drawn from its analysis/*.csv:
 fig5a_fitness, fig5b_delays, fig6_weights, fig7_joint_signals, fig8_leg_signals, coordination,
-runs_species_cppn (each .png and .svg, in <study>/figures)."""
+runs_species_cppn, and robust_top10 once `experiment robustness` has written
+robustness/robust_top10.csv (each .png and .svg, in <study>/figures)."""
 import csv
 import sys
 from collections import defaultdict
@@ -261,6 +262,37 @@ def study_methods(d):
     return METHODS
 
 
+def robust_top10(d, out):
+    """Each run's robust_top10 (the share of its final best 10 that keep F >= 5 in >= 90 % of the
+    perturbations), one dot per run and arm, equal values side by side, the median as a bar."""
+    path = d / "robustness" / "robust_top10.csv"
+    if not path.exists():
+        return
+    by_method = defaultdict(list)
+    for r in rows(path):
+        by_method[r["method"]].append(float(r["robust_share"]))
+    methods = [m for m in METHODS if m in by_method]
+    fig, ax = plt.subplots(figsize=(1.4 * len(methods) + 1.5, 3.6))
+    for i, m in enumerate(methods):
+        values = sorted(by_method[m])
+        counts = defaultdict(int)
+        for v in values:
+            counts[v] += 1
+        seen = defaultdict(int)
+        for v in values:
+            k, n = seen[v], counts[v]
+            seen[v] += 1
+            ax.plot(i + (k - (n - 1) / 2) * 0.07, v, "o", color=COLOR.get(m, "k"), ms=5)
+        median = values[len(values) // 2] if len(values) % 2 else (values[len(values) // 2 - 1] + values[len(values) // 2]) / 2
+        ax.plot([i - 0.35, i + 0.35], [median, median], color="k", lw=1.5)
+    ax.set_xticks(range(len(methods)))
+    ax.set_xticklabels([f"{LABEL.get(m, m)}\n(n = {len(by_method[m])})" for m in methods], fontsize=8)
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_ylabel("robust share of the final best 10")
+    ax.set_title("robust_top10 per run (bar: median)", fontsize=9)
+    save(fig, out, "robust_top10")
+
+
 def main(study_dir):
     global METHODS, CAPPED
     d = Path(study_dir)
@@ -283,6 +315,7 @@ def main(study_dir):
     joint_signals(signals, out, runs)
     leg_signals(signals, out, runs)
     coordination(a, out)
+    robust_top10(d, out)
     return 0
 
 
