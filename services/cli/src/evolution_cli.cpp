@@ -16,7 +16,6 @@
 #include <vector>
 
 #include <taugait/cli/child.hpp>
-#include <taugait/cli/progress_format.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -26,6 +25,7 @@
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/evolution_service/evolution_service.hpp>
 #include <taugait/evolution_service/worker.hpp>
+#include <taugait/experiment/progress_format.hpp>
 #include <taugait/gait/score.hpp>
 
 namespace taugait::cli {
@@ -146,8 +146,9 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
       std::cerr << (tty ? "\r" : "")
                 << fmt::format(
                        "[{}] gen {}/{}  best {:.3f}  mean {:.3f}  ever {:.3f}  {} species  {:.1f} eval/s  ETA {}",
-                       progress_bar(frac, 24), p.generation(), p.generations(), p.best_fitness(), p.mean_fitness(),
-                       p.best_fitness_ever(), p.species(), p.evaluations_per_second(), format_duration(p.eta()))
+                       experiment::progress_bar(frac, 24), p.generation(), p.generations(), p.best_fitness(),
+                       p.mean_fitness(), p.best_fitness_ever(), p.species(), p.evaluations_per_second(),
+                       experiment::format_duration(p.eta()))
                 << (tty ? "" : "\n") << std::flush;
     }
   });

@@ -16,7 +16,6 @@
 
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/cli/child.hpp>
-#include <taugait/cli/progress_format.hpp>
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
@@ -33,6 +32,7 @@
 #include <taugait/experiment/robustness.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
+#include <taugait/experiment/study_progress.hpp>
 #include <taugait/experiment/study_report.hpp>
 #include <taugait/experiment/study_scheduler.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
@@ -60,6 +60,7 @@ struct StudyOptions {
   unsigned workers = std::max(1u, std::thread::hardware_concurrency());
   unsigned parallel_runs = 2;
   bool allow_other_binary = false;  // resume a study begun by another binary
+  bool blind = false;               // the progress line without any run's F
 };
 
 std::string study_command(const fs::path& dir, const ex::StudyPlan& p) {
@@ -164,23 +165,21 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   const bool tty = isatty(2);
   const auto started = Clock::now();
   auto show = [&] {
-    const double f = scheduler.finished_generations(), total = scheduler.total_generations();
-    const auto now_done = scheduler.generations_this_session();
-    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-    const double rate = now_done ? elapsed / now_done : 0;  // s per generation
-    std::string running;
+    ex::StudyProgress line;
+    line.finished_generations = scheduler.finished_generations();
+    line.total_generations = scheduler.total_generations();
+    line.generations_this_session = scheduler.generations_this_session();
+    line.elapsed_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    line.population = plan.population;
+    line.generations_per_run = plan.generations;
+    line.blind = o.blind;
     for (const auto& r : scheduler.active()) {
       auto it = latest.find(r.id());
-      running += it == latest.end() ? fmt::format("  {} starting", r.id())
-                                    : fmt::format("  {} {}/{} best {:.2f}", r.id(), it->second.generation(),
-                                                  plan.generations, it->second.best_fitness_ever());
+      line.running.push_back(
+          it == latest.end() ? ex::RunningRun{r.id()}
+                             : ex::RunningRun{r.id(), true, it->second.generation(), it->second.best_fitness_ever()});
     }
-    std::cerr << (tty ? "\r\033[K" : "")
-              << fmt::format("[{}] {:.0f}/{:.0f} generations {:.1f}%  {:.1f} trials/s  ETA {} |{}",
-                             progress_bar(f / total, 20), f, total, 100 * f / total,
-                             elapsed > 0 ? now_done * plan.population / elapsed : 0.0,
-                             rate > 0 ? format_duration(rate * (total - f)) : "?", running)
-              << (tty ? "" : "\n") << std::flush;
+    std::cerr << (tty ? "\r\033[K" : "") << ex::study_progress_line(line) << (tty ? "" : "\n") << std::flush;
   };
   auto save_timing = [&] {
     timing.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - started).count();
@@ -379,6 +378,9 @@ void add_study_options(CLI::App* p, const std::shared_ptr<StudyOptions>& o) {
       ->check(CLI::ExistingDirectory)
       ->excludes(resume);
   p->add_option("--out", o->out, "Study directory [default: studies/<experiment>-s<seed>]")->excludes(resume);
+  p->add_flag("--blind", o->blind,
+              "Show each run's generation but not its F while the study runs (for a pre-registered study, whose "
+              "endpoint nobody should watch before the analysis)");
   p->add_flag("--allow-other-binary", o->allow_other_binary,
               "With --resume: go on although the study was begun by another binary (each run's run.yaml records "
               "its sessions' binaries)")

@@ -1,11 +1,11 @@
-#include <taugait/cli/progress_format.hpp>
+#include <taugait/experiment/progress_format.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace taugait::cli {
+namespace taugait::experiment {
 
 std::string progress_bar(double fraction, int width) {
   const int full = static_cast<int>(std::clamp(std::lround(fraction * width), 0L, static_cast<long>(width)));
@@ -18,4 +18,4 @@ std::string format_duration(double s) {
   return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60) : fmt::format("{}m{:02}s", t / 60, t % 60);
 }
 
-}  // namespace taugait::cli
+}  // namespace taugait::experiment

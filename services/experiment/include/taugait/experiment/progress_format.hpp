@@ -3,9 +3,9 @@
 
 #include <string>
 
-namespace taugait::cli {
+namespace taugait::experiment {
 
 std::string progress_bar(double fraction, int width);  // "#####-----"
 std::string format_duration(double seconds);           // "4m05s", "1h02m"; "?" if unknown
 
-}  // namespace taugait::cli
+}  // namespace taugait::experiment
