@@ -68,17 +68,11 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
       ->needs(resume);
 }
 
-int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper,
-           const std::string& record) {
-  if (paper) {
-    o.generations = 100;
-    o.population = 100;
-  }
-  if (o.resume.empty() && o.out.empty()) o.out = es::default_run_directory(o.method, o.seed);
-  const std::string dir = o.resume.empty() ? o.out : o.resume;
-  // Checked before anything is written into the directory (processes.log comes first).
-  namespace fs = std::filesystem;
-  if (!o.resume.empty() && !fs::exists(fs::path(dir) / "run.yaml")) {
+// Refuses a run directory that cannot be used, before anything is written into it
+// (processes.log comes first): the exit status, or nothing when it can be used.
+std::optional<int> refuse_run_directory(const es::EvolutionOptions& o, const std::string& dir,
+                                        const std::string& record) {
+  if (!o.resume.empty() && !std::filesystem::exists(std::filesystem::path(dir) / "run.yaml")) {
     std::cerr << fmt::format("taugait evolve: '{}' is not a run directory (no run.yaml): nothing to resume\n", dir);
     return kExitBadInput;
   }
@@ -102,10 +96,12 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
                              dir, holder);
     return kExitBadInput;
   }
-  std::filesystem::create_directories(dir);
-  const std::string log = dir + "/processes.log";
-  // The service and the workers: separate processes, separate participants, this namespace.
-  // A resumed run takes everything but an extended budget from its run.yaml.
+  return std::nullopt;
+}
+
+// The evolution service's arguments: a new run's, or a resumed one's (which takes everything
+// but an extended budget from its run.yaml).
+std::vector<std::string> service_arguments(const es::EvolutionOptions& o, const std::string& dir) {
   std::vector<std::string> service{"evolution"};
   if (!o.resume.empty()) {
     service.insert(service.end(), {"--resume", o.resume});
@@ -117,6 +113,68 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     if (!o.config_dir.empty()) service.insert(service.end(), {"--config-dir", o.config_dir});
   }
   if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
+  return service;
+}
+
+// Says why the service failed, in its own words (the last errors it logged), and returns the
+// command's exit status.
+int report_service_failure(int status, const std::string& log, const std::string& dir) {
+  std::ifstream in(log);
+  std::vector<std::string> errors;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("[error]") != std::string::npos) errors.push_back(line);
+  }
+  std::cerr << fmt::format("the evolution service failed ({}); see {}\n",
+                           status < 0 ? "it was killed or did not stop" : "status " + std::to_string(status), log);
+  for (std::size_t i = errors.size() > 3 ? errors.size() - 3 : 0; i < errors.size(); ++i) {
+    std::cerr << "  " << errors[i] << "\n";
+  }
+  if (errors.empty()) {
+    std::error_code ec;
+    const auto space = std::filesystem::space(dir, ec);
+    if (!ec && space.available < (1u << 20))
+      std::cerr << fmt::format("  it logged no error, and the disk holding {} is full ({} bytes free)\n", dir,
+                               space.available);
+    else
+      std::cerr << "  it logged no error (killed from outside?)\n";
+  }
+  if (evolution::has_run_checkpoint(dir))
+    std::cerr << fmt::format("the last finished generation is kept; continue with\n  taugait evolve --resume {}\n",
+                             dir);
+  return status < 0 ? 1 : status;
+}
+
+// The champion's score and where the run is; 1 when the run left no champion.
+int print_champion(const std::string& dir) {
+  try {
+    const std::string file = dir + "/champion.genome.yaml";
+    const gait::ChampionInfo champion = gait::read_champion_info(evolution::load_genome(file), file);
+    const gait::Score& c = champion.score;
+    std::cout << fmt::format(
+        "champion: fitness {:.3f} (F_d {:.3f}, F_m {:.3f}), distance {:.3f} m, generation {}, leg frequencies "
+        "[{:.2f}] Hz\nrun directory: {}\n",
+        c.fitness, c.fitness_distance, c.fitness_frequency, c.distance, champion.generation,
+        fmt::join(c.leg_frequency, " "), dir);
+  } catch (const std::exception& e) {
+    std::cerr << "no champion: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper,
+           const std::string& record) {
+  if (paper) {
+    o.generations = 100;
+    o.population = 100;
+  }
+  if (o.resume.empty() && o.out.empty()) o.out = es::default_run_directory(o.method, o.seed);
+  const std::string dir = o.resume.empty() ? o.out : o.resume;
+  if (const auto refused = refuse_run_directory(o, dir, record)) return *refused;
+  std::filesystem::create_directories(dir);
+  const std::string log = dir + "/processes.log";
+  // The service and the workers: separate processes, separate participants, this namespace.
+  const std::vector<std::string> service = service_arguments(o, dir);
   const std::vector<std::string> common = dds_arguments(dds_options);
   auto with_common = [&](std::vector<std::string> args) {
     args.insert(args.begin(), common.begin(), common.end());
@@ -174,46 +232,8 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     }
     return kExitInterrupted;
   }
-  if (status != 0) {
-    // The service's own words, not just its status: the last errors it logged.
-    std::ifstream in(log);
-    std::vector<std::string> errors;
-    for (std::string line; std::getline(in, line);) {
-      if (line.find("[error]") != std::string::npos) errors.push_back(line);
-    }
-    std::cerr << fmt::format("the evolution service failed ({}); see {}\n",
-                             status < 0 ? "it was killed or did not stop" : "status " + std::to_string(status), log);
-    for (std::size_t i = errors.size() > 3 ? errors.size() - 3 : 0; i < errors.size(); ++i) {
-      std::cerr << "  " << errors[i] << "\n";
-    }
-    if (errors.empty()) {
-      std::error_code ec;
-      const auto space = std::filesystem::space(dir, ec);
-      if (!ec && space.available < (1u << 20))
-        std::cerr << fmt::format("  it logged no error, and the disk holding {} is full ({} bytes free)\n", dir,
-                                 space.available);
-      else
-        std::cerr << "  it logged no error (killed from outside?)\n";
-    }
-    if (evolution::has_run_checkpoint(dir))
-      std::cerr << fmt::format("the last finished generation is kept; continue with\n  taugait evolve --resume {}\n",
-                               dir);
-    return status < 0 ? 1 : status;
-  }
-  try {
-    const std::string file = dir + "/champion.genome.yaml";
-    const gait::ChampionInfo champion = gait::read_champion_info(evolution::load_genome(file), file);
-    const gait::Score& c = champion.score;
-    std::cout << fmt::format(
-        "champion: fitness {:.3f} (F_d {:.3f}, F_m {:.3f}), distance {:.3f} m, generation {}, leg frequencies "
-        "[{:.2f}] Hz\nrun directory: {}\n",
-        c.fitness, c.fitness_distance, c.fitness_frequency, c.distance, champion.generation,
-        fmt::join(c.leg_frequency, " "), dir);
-  } catch (const std::exception& e) {
-    std::cerr << "no champion: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  if (status != 0) return report_service_failure(status, log, dir);
+  return print_champion(dir);
 }
 
 }  // namespace
