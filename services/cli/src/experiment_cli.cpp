@@ -116,6 +116,53 @@ int analyze(const fs::path& dir, bool animations = false) {
   return plotted ? 0 : 1;
 }
 
+// The evolution service of one study run: a new run's arguments, or a resume's.
+std::vector<std::string> run_service_arguments(const ex::StudyRun& r, const ex::StudyPlan& plan, const StudyOptions& o,
+                                               const std::vector<std::string>& common) {
+  std::vector<std::string> args = common;
+  args.insert(args.end(), {"evolution", "--generations", std::to_string(plan.generations)});
+  if (evolution::has_run_checkpoint(r.dir)) {
+    args.insert(args.end(), {"--resume", r.dir.string()});
+    if (o.allow_other_binary) args.push_back("--allow-other-binary");
+  } else {
+    args.insert(args.end(),
+                {"--out", r.dir.string(), "--method", r.method, "--seed", std::to_string(r.seed), "--population",
+                 std::to_string(plan.population), "--neat", plan.neat_config, "--config-dir", plan.config_dir});
+  }
+  return args;
+}
+
+// timing.yaml as this session begins: the sessions before it, and how this one runs.
+ex::StudyTiming session_timing(const fs::path& dir, const ex::StudyPlan& plan, const StudyOptions& o) {
+  ex::StudyTiming timing = ex::read_timing_file(dir);
+  timing.workers = o.workers;
+  timing.parallel_runs = o.parallel_runs;
+  timing.cores = std::thread::hardware_concurrency();
+  timing.command = study_command(dir, plan);
+  return timing;
+}
+
+// The progress line's inputs: the scheduler's counts and each running run's latest progress.
+ex::StudyProgress study_progress(const ex::StudyScheduler& scheduler,
+                                 const std::map<std::string, msg::RunProgress>& latest, const ex::StudyPlan& plan,
+                                 bool blind, double elapsed_seconds) {
+  ex::StudyProgress line;
+  line.finished_generations = scheduler.finished_generations();
+  line.total_generations = scheduler.total_generations();
+  line.generations_this_session = scheduler.generations_this_session();
+  line.elapsed_seconds = elapsed_seconds;
+  line.population = plan.population;
+  line.generations_per_run = plan.generations;
+  line.blind = blind;
+  for (const auto& r : scheduler.active()) {
+    auto it = latest.find(r.id());
+    line.running.push_back(it == latest.end()
+                               ? ex::RunningRun{r.id()}
+                               : ex::RunningRun{r.id(), true, it->second.generation(), it->second.best_fitness_ever()});
+  }
+  return line;
+}
+
 // Evolves every unfinished run of the study: `parallel_runs` evolution services at once, all on
 // the same worker processes; StudyScheduler decides which run when. Returns 0 when every run is
 // finished.
@@ -127,11 +174,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   ex::StudyScheduler scheduler(runs, finished, plan.generations, o.parallel_runs);
   if (scheduler.done()) return 0;
   const std::string log = (dir / "processes.log").string();
-  ex::StudyTiming timing = ex::read_timing_file(dir);
-  timing.workers = o.workers;
-  timing.parallel_runs = o.parallel_runs;
-  timing.cores = std::thread::hardware_concurrency();
-  timing.command = study_command(dir, plan);
+  ex::StudyTiming timing = session_timing(dir, plan, o);
   const double wall_before = timing.wall_seconds, evaluations_before = timing.evaluations;
   std::cerr << fmt::format(
       "taugait experiment: {} of {} runs to evolve ({} x {} genomes each), {} worker process(es), {} run(s) at once; "
@@ -144,17 +187,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   for (const auto& args : worker_arguments(o.workers, "study", dds_options, plan.config_dir))
     supervisor.start_worker(args);
   auto start = [&](const ex::StudyRun& r) {
-    std::vector<std::string> args = common;
-    args.insert(args.end(), {"evolution", "--generations", std::to_string(plan.generations)});
-    if (evolution::has_run_checkpoint(r.dir)) {
-      args.insert(args.end(), {"--resume", r.dir.string()});
-      if (o.allow_other_binary) args.push_back("--allow-other-binary");
-    } else {
-      args.insert(args.end(),
-                  {"--out", r.dir.string(), "--method", r.method, "--seed", std::to_string(r.seed), "--population",
-                   std::to_string(plan.population), "--neat", plan.neat_config, "--config-dir", plan.config_dir});
-    }
-    supervisor.start_service(r.id(), args);
+    supervisor.start_service(r.id(), run_service_arguments(r, plan, o, common));
   };
 
   const dds::DdsOptions mine = dds::for_component(dds_options, "taugait experiment", "monitor");
@@ -165,20 +198,8 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   const bool tty = isatty(2);
   const auto started = Clock::now();
   auto show = [&] {
-    ex::StudyProgress line;
-    line.finished_generations = scheduler.finished_generations();
-    line.total_generations = scheduler.total_generations();
-    line.generations_this_session = scheduler.generations_this_session();
-    line.elapsed_seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    line.population = plan.population;
-    line.generations_per_run = plan.generations;
-    line.blind = o.blind;
-    for (const auto& r : scheduler.active()) {
-      auto it = latest.find(r.id());
-      line.running.push_back(
-          it == latest.end() ? ex::RunningRun{r.id()}
-                             : ex::RunningRun{r.id(), true, it->second.generation(), it->second.best_fitness_ever()});
-    }
+    const ex::StudyProgress line =
+        study_progress(scheduler, latest, plan, o.blind, std::chrono::duration<double>(Clock::now() - started).count());
     std::cerr << (tty ? "\r\033[K" : "") << ex::study_progress_line(line) << (tty ? "" : "\n") << std::flush;
   };
   auto save_timing = [&] {
