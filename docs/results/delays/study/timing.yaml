@@ -1,5 +1,5 @@
-wall_seconds: 24900.262493487
-evaluations: 446800
+wall_seconds: 30738.098872248
+evaluations: 600000
 workers: 2
 parallel_runs: 2
 cores: 2

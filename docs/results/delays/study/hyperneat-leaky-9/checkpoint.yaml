@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 40
+generation: 100
 inputs: 5
 outputs: 2
 config: |
@@ -48,369 +48,83 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 8486232071192231393 3651876507724011437 16178859587195566043 10335388169457574827 14811962828364823868 3945763627865986535 11852711226655790701 14429085648679592430 16858933708175721047 5253822420249016257 76014024465305612 3033250853872278958 12798865908817812111 11283575808872431842 10504927227987648905 13312969015228365573 16975357563618004175 8774077052685911308 3876027828326444128 8493351434799751136 5994079691514089782 14916049909202626904 13604878269345268903 10099052636193722647 13985339846070044325 6636585577607018007 11867720349368343551 8128363909056171455 10383470098478502130 7011017574230834737 5481736924011881003 13029028773497277172 12931486862573487132 4306133334178982072 6705380702988754406 17912335932496964983 3925859727628590011 14020732497929353345 7421570445652633377 3006681116523016481 4284580045350443650 17140546795972038300 4276084507255136368 8885543748146525951 4566613645728494636 11717680714513791927 10019056356376332210 15782411946327686616 2871895760689295006 15104317866641339364 622262271611505606 15782934357876792045 773470247792897632 16321381904954333028 9316064366027102451 6469173786941054767 13853909012557220863 15591476413494385876 7394845372852577008 111235365174712268 16623149078321344551 1519158456050189419 17887929433451120785 10212540060171499009 2245912065790226893 9224530015900730531 7322016395429231427 17846212510582763332 504248020791829320 9383322026636150965 9157793076603515414 10410470135004456875 1616725038171906830 9951268498735113721 5513990211489361873 5970865658244737819 441195793760682322 10248605826783506590 680497387215794071 5730563946964493038 13038924110831224969 2758238827386689900 17284844686278297993 17522060457150650096 16481777511951330400 15800594152502835468 16655615226959659616 3197813196245794587 5341385389400573184 8851779462485643997 2500368848217931930 319797174319190080 2833454981355616715 13818217939377395824 6583336653155043825 4956229263367493054 2441885945188043434 848565962709969493 18067322224418810869 7650904878960743845 17851897569961145386 5009338337499959030 3979004176616769093 1407592675736274773 17255567576719004109 7151685293831165474 2405432284100839093 3565060723941512280 16040388108816492385 13255748706675841751 5960771039668631687 12832256528917514147 14745323760567473662 10279206657830884693 9953878473484307330 12153442505892182064 4196242210304020048 13036061748150447384 7005763579135969429 5271223543237672520 9729320290688845883 6357593476110218830 3579327244459028416 977235280293976903 13862637921603081822 2365867596077483268 13839276841604248782 8637496093366968990 12992791931951807050 4295112906949697081 11968756001193816030 16446965005511618915 6739631269018307654 10164572308620693327 12260104503752150589 6760090956931546403 17334783048690316684 16786819557148462928 17658588211663839106 11272743862361803928 16757241185932935657 16295253045784173002 16002877021934078882 3061513122075209531 5278397762538996909 2944268377347889923 1426622537040345707 5609983840680553237 17491584701188024346 6602671329390793404 3196939304014915605 11337545856818587546 5934525442703011961 3961426067067702420 15674440767976930678 16580113052251618742 11176355667825569661 12092754098373601673 9400949423234407496 17145222666403532745 7955778714078945130 17091326861949598672 5771621993414033680 6870716676071562912 1560532637226384877 9603206959707533920 3280791964915970100 17963366355651598333 15620877829859170888 12991483959135604291 10866766863366270767 11240945320387174188 6113867004344118724 16618081951046240548 16839241541446730597 1980845179223490912 17921348055888055727 15632453654528575600 16195961468001504693 1678310782163023624 6769552796085403106 3389146218266283788 16874779058362395936 7426953125744104675 11151139289503839011 5798720854453945790 10145052600576056775 5098454152377133448 5273872884656924295 15325849396158417258 12600304964064503319 5193429024359699777 5914549630467694839 5150399614026047660 13993694670490517864 10189704874985968310 16184332366670897574 19406011853494927 8718383093882434619 12187665640025839468 3605000726680390416 4471026185518584764 1573186912022119978 8840125769575325942 2035836096773794851 9947088108371482053 8748709842260165534 1924559208425882237 18431146893506478949 9832847330510781448 13788466139020576978 18091955954958527368 15903336535522252380 509801916184103328 10476617398537411552 14206294962514861483 4668585916354126387 14011625346489842242 6047239354063104199 1493253524812474772 2976026034313595824 18023453265396980168 8639328994873984751 10550869842074697803 6148917233010609895 13703324564721996377 746601348831856226 5189715169225266971 4894767102561570415 1221312725949656556 7040910968783964252 4698293089322742787 1587405756841438292 7781584146463416850 4719233993408753731 12969602657334879101 12448251904021833740 2463478251602228120 8539803906498788520 17440735939073200658 16295000698495734127 5439532558284416373 4200254380240249368 12075473136815057362 7275823301376488280 14512114659129885402 12085066770630001168 7714167635397825353 5279041877055683131 14091911569354288158 14768518407799096467 624463255054508601 11297266381776620778 9909171057807822378 305371597380287762 9932932857216055068 4441006192307485167 3153434671402531018 9737500442359369978 15457164255524980309 836632211213608610 18240004852965979719 7718401565357928085 724764624511734043 12445775470505484578 4912000774993368000 4528306861034585852 13481367954104006431 11978075482937635037 14204708026485427739 14916361854661387838 7748532480388735236 12663461400051692223 3111189573933832031 17389089701615286764 13226096610149293850 520438432237710987 2983625933301998489 18170067855073438690 16348200425591327668 12483270301852917516 11393505517601380463 11842536410545685759 2486134419902402246 9395742956335991713 8911655934906734812 17567887913207101511 10387842036934444680 10757869123783945338 1744467112662811757 15126555280862950019 18200682342108199584 14530239607305153627 18251237481662324213 1154673701679305825 5702036111421106893 7673614377091753402 10646971856717224554 16014546121170570081 6796048941199693361 14923111182592634915 6982690996289267091 3057955435663434106 3517122044270946237 4110507297229294501 17117186354957065706 3198255937849558700 17570736878992460567 13966669611955116522 14597805445827965319 2562824011292336163 5210499193790544559 212
-next_genome_id: 4100
-next_species_id: 8
+rng: 12506096057772067440 9020531466100852777 2282645498736410959 8420608485037103598 4315805954868948127 974819876750203246 9336310658766697878 15681921286198507067 7550278583987015335 4982615088171495815 10824067712639213639 2572871601720704786 8907834920483387816 14864678732581265544 13781272091676469816 14287688054429298331 14043856351952294908 11967496798787065413 11294388323121239157 17560967657662271495 3874578428267473147 14756607284579668876 16257453255455125194 1939328440901769124 5665364146748073730 17466023984996855027 1309737058682949446 11138949731623110799 11855932945269978723 16801408225431582803 11208349359078515039 18073452630729790793 17535017779970321102 9170513217250949233 3235031946078508521 7066331945353650491 17429882228807081539 6005110104587630096 4349807064071905280 9998387751299279332 16107597947332655102 13369020357274323345 12358790888623824339 10701792841425208438 7095923207578276753 10482799876967936350 297544281087049869 15787505816972204440 10090154951515257537 12842493673770129519 3897311164491388095 17877571750190878058 7951360268125626686 6644552619565261927 3221837709360302325 7009487334502287076 4494434381712872710 8333537452534075113 5855564440942984643 6583044953881028556 1319788453362214656 10289681171118992893 11619011839272459322 2825353261944933828 2259478162213816564 11674032985670215710 10516345821997308194 1147990817404118963 17710632104125092997 16265801794445181519 4918360069975535540 11966889464535834495 15825830586842402773 12907839164815488112 13498347677486317961 3064425554808300253 10299056875051921488 14447312834034613675 14394525534907593038 9442307105462511692 9875551996175704135 3844571120240768893 180929968105560391 16200133137537218841 12906423071307555273 16001152726962684697 17243735470548529518 2972196922174846305 9189009279209558363 5267882657142043444 18322107969961945570 1264720810863255780 4744321755319178177 4015790535812156200 840761113332427833 4989190157989567634 5123754345132708760 1967655400392615123 17214003643419684047 4677283025761922890 1789238884249031268 8208596685919577468 2730475413631577658 18204035104224691839 13263804178346769923 14194724979799795240 17284066625567210321 8046189921977520550 9985620595978702301 13314077153629842553 4880578401566776382 6591976698950385975 16537090649770994842 12814007098970614989 8602754899413258593 1463405557686231063 13855813787317201312 828800093747913163 1837237110168656475 17117706299147410907 3843933051338610617 5106285476494769105 5137590805143090507 17394217533836408513 3719293522302027045 7344082289060408877 2464903015488922433 4967950439930248286 8156609239287341189 7808502731048141873 2349885432444268043 15624785557659728007 8954121084345129489 14130295927393629959 13944375694566237326 15077723121458907770 11803891175421394444 11971430716647266910 15755685559102425155 16812170130008874989 15817504644565671646 11954061547213012391 6829893479604254599 18079674495706402520 10154852930188393652 7275660376545208060 10279708661138797986 3518426762977574649 166461007891458625 10433104937014107107 11698563401487116425 8679581224130435770 5653437270518853181 11942536258494978201 4572320217818999498 12414009482754336916 8712117974942863427 12984918748783900142 5512817250829452661 9263222127848824059 989154031207260027 4935845358821069574 5229487637877574517 1759995573121666739 15399941761588079788 5144324292785640914 5506076277491172647 555642746264037846 918934594731060176 15495367306062395116 7393612193393875662 12547128449166825236 5942445027092845212 11509241169779952471 13542891897745684272 13208859191939235562 12817041440982751042 17090823071605996934 15092195094912048580 10529496448029868861 11298286508224505781 17607828835288719078 11327145919815109936 2246637926259238361 15969061793767792277 14451551183410490681 15995359269122821328 413903969010892884 5887169261823822608 15785579342431782507 17949152580980433824 10152008405810923249 14941141761057901268 5098795963950604134 18032334531006605738 7483813259430108939 2977470110755240741 14476545605296895133 2458934777469050284 1921418852265524097 7293205466238973412 6251531533764234882 123539194243874111 6506858418114460142 8370316776427239923 17737735620493135923 6972481948193371228 8623465993141058861 2073698569132884901 18166542418829676661 17737221159923173874 11722172693313824141 2205353234037235415 18296395098352179101 15552147311364470190 7085741453373948573 10498492331020695678 5926495058875161142 10861019831972310403 15037610450331256474 11734261170699412040 11853302507877637668 16199809069098402009 8111422744575550985 11638994544354905107 17435092517028862734 17413276612852714321 972607343689254156 4200481063178475462 897313989564946353 1900178320840551950 5460758618680712520 10512872258198881708 4638182085647148012 11957029909162044137 17363961328222459295 1103026756642922009 6143190745868589843 1680305058894056948 3414498169523333358 10714923850071270886 7744051579847488701 1826537556297117287 12340908874377418415 7239054554846609143 16475222789143515932 8864790820639725014 8980072053038124452 14174489706500927556 2526829994901958572 18375720596170532739 7092215579667690912 6961197485804096575 17846658992311113331 2864746758020747414 7271872872443268839 10801242410411756562 16031147476599240830 17174923283991470201 17025570737449720350 7098695878909985367 17546119181547181229 2864782043390618510 6705997361603867604 568559298875087228 8929528645316565824 13738238255225631586 9990525162225480481 3864379839060269415 14779307292783577934 10186328779188351556 18360225384932155888 14269417509280308733 2121842426139608979 7872017717384748064 14579967557426638500 9179737525918141769 3253003984468925297 14978298200552596696 14774811883749072647 3131108664264268558 2886577610499652862 10514347878096798077 16773754217380467256 6400276226791538445 2822483248247356633 6321483617507724681 17102642943934381447 6975074954075281458 14934448185948722347 4346199325518578395 9920639848198481503 8053641927999118759 15628761287848213039 5648358637580836377 9442613618970169257 1913490261726024972 14132559624279830871 2271041148782284810 1700466408587406297 10948649082131158152 17874405909411954845 16734152934885569463 17463227359744872165 9675027378307429744 5623381576440150184 16467065757515893113 6757306346868363753 6730642616422854385 4089186593943807458 9544279989584411076 9401369967130201516 196
+next_genome_id: 10100
+next_species_id: 21
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 20
-  connections: [[0, 5, 0], [0, 6, 5], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 8, 12], [1, 10, 16], [2, 5, 2], [2, 6, 7], [2, 11, 18], [3, 5, 3], [3, 6, 8], [3, 7, 10], [4, 5, 4], [4, 6, 9], [7, 6, 11], [8, 6, 13], [9, 6, 15], [10, 5, 17], [11, 5, 19]]
-  splits: [[0, 6, 9], [1, 5, 10], [1, 6, 8], [2, 5, 11], [3, 6, 7]]
+  next_node: 16
+  next_innovation: 28
+  connections: [[0, 5, 0], [0, 6, 5], [0, 9, 14], [0, 15, 26], [1, 5, 1], [1, 6, 6], [1, 8, 12], [1, 10, 16], [2, 5, 2], [2, 6, 7], [2, 11, 18], [3, 5, 3], [3, 6, 8], [3, 7, 10], [3, 12, 20], [4, 5, 4], [4, 6, 9], [4, 13, 22], [4, 14, 24], [7, 6, 11], [8, 6, 13], [9, 6, 15], [10, 5, 17], [11, 5, 19], [12, 5, 21], [13, 6, 23], [14, 5, 25], [15, 5, 27]]
+  splits: [[0, 5, 15], [0, 6, 9], [1, 5, 10], [1, 6, 8], [2, 5, 11], [3, 5, 12], [3, 6, 7], [4, 5, 14], [4, 6, 13]]
 genomes:
-  - id: 4000
+  - id: 10000
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3326476879024399, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.0829585813319174, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9519506749657859, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10001
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5070977940423739, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4742312704842513, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5275029058264304, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3840484031213967, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4001
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2629052708596059, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5923869515291713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3011695608499334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.876211847942214, enabled: true}
-  - id: 4002
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.495444522094218, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9378670418318903, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.32759853907803504, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.9133054238682194, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.108068783169845, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.25922397270914344, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7756294573563551, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.04532434198870358, enabled: true}
-  - id: 4003
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.232544683048998, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8743494358993577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6042181374251223, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3955099370233603, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.270452016078779, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0106481702375594, enabled: true}
-  - id: 4004
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8395389350925315, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7371700490386123, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.04156996030069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.1385338171030766, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9705676991734822, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.23794091905340975, enabled: true}
-  - id: 4005
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.756262316548022, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6079386164559705, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.07408840889311, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0068567159563584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2431547916513268, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2971974518303773, enabled: true}
-  - id: 4006
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.136899786453169, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6952356032191324, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0081434541976817, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.650093561162798, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.270452016078779, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6943364242917427, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8093201327070096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.1828011888706724, enabled: true}
-  - id: 4007
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4697306237590366, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.04156996030069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.420464354542443, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9705676991734822, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7114327465500998, enabled: true}
-  - id: 4008
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7471881610072331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.04156996030069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.420464354542443, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3274513481564306, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2132090317710267, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0451611385725967, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4472580069581791, enabled: true}
-  - id: 4009
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.214485438639312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.937877115858001, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.32759853907803504, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.9133054238682194, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.422374440523106, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8815199182677775, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0106481702375594, enabled: true}
-  - id: 4010
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0345321897974706, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.060061420827567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6952356032191324, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0081434541976817, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.650093561162798, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3955099370233603, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.270452016078779, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8427578538780028, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4011
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.049022446366714, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.293664859990479, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5602360659310579, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9831011655525337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.146043310545402, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7424646790528748, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5914113532910161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.487490945798229, enabled: true}
-  - id: 4012
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8946006155611135, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4727189600210284, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6972683524896564, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1197395847860279, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5830140941187801, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4013
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4014
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7275266286268356, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2757755253768304, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.32759853907803504, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7681349600172986, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.363683217734663, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3325796615406888, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7380371682785325, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2496582759867676, enabled: true}
-  - id: 4015
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1333187058202823, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49444188799119876, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1844779573839324, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8624845154816917, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.2461959295626803, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.057058568686635946, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6583136861421572, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.732653987599325, enabled: true}
-  - id: 4016
+      - {innovation: 0, source: 0, target: 5, weight: -2.549891687366796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.13070224551681475, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6374716735666064, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8233204190082059, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.34725211505429465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.17307843765570197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0424885417824612, enabled: true}
+  - id: 10003
     inputs: 5
     outputs: 2
     nodes:
@@ -418,43 +132,21 @@ genomes:
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3315657734111195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7337860499690086, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9831011655525337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.667225588688559, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6184617102958495, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5239818097701349, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4017
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.32794640435414646, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.0925167734443804, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.489435315764796, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29019376446578815, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.36934874651298105, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5914113532910161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.46583770056963336, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3450276541254593, enabled: true}
-  - id: 4018
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23899478042249425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1049038414506499, enabled: true}
+  - id: 10004
     inputs: 5
     outputs: 2
     nodes:
@@ -468,59 +160,257 @@ genomes:
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4175713882262908, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6042181374251223, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.2080550011325992, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4019
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11374653822781669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.649270636079733, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.5908516381063054, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48059671000467474, enabled: true}
+  - id: 10005
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2810765015302565, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5070977940423739, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6096489258989344, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.3887523777344835, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.216457860922437, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11133948800903784, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7629136789887976, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3326476879024399, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.021935192728580133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.002572236133209, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6282683110912755, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5329562464826337, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7841404403318291, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8999595647778484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3056616687300327, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9092527039621994, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.868212279339327, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -6.5884932938227685, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3860212182924219, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8999595647778484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.334335181564132, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9083038665724723, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6851071666818527, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2969280376812717, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2360909489087295, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.424087020586867, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0845289147296406, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8362718598795886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0610636365210793, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.11244015531108209, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29019376446578815, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1002400991852075, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23899478042249425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.26556887427030257, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2887359915663308, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4871473542653813, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9092527039621994, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7341189838306919, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.34725211505429465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.17307843765570197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5314890297214386, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2887359915663308, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6374716735666064, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8890975418269753, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7341189838306919, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9361290978791241, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.34725211505429465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.17307843765570197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.29815509952154523, enabled: true}
+  - id: 10013
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.270414236736791, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5923869515291713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.739414017852033, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0068567159563584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.797155349431705, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.129867992967809, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.200888996586004, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.03872121926267763, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2837306539098967, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4020
+  - id: 10014
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8667052558867443, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.022384954209805574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2957422072672822, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8570441737067416, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4640102410514455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9855837094806865, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4160091456743829, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4021
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7140950508603945, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.916203185880852, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7410560752589885, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1200315648836434, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.9892750720368513, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.19425378446802333, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.780501656858624, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1510184926586198, enabled: true}
+  - id: 10016
     inputs: 5
     outputs: 2
     nodes:
@@ -529,64 +419,64 @@ genomes:
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.028174111094716, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7379691728410012, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4472580069581791, enabled: true}
-  - id: 4022
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1208818927783954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.022384954209805574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.022673545925901983, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4640102410514455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7918339382850001, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5914113532910161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8093201327070096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4023
+      - {innovation: 0, source: 0, target: 5, weight: -2.5349366484441287, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.33135149238614214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9999949808071855, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4473375472887773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.914943465100563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.556108524295974, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.027577160381648147, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1880191726859775, enabled: true}
+  - id: 10017
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3679280335193296, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9154648068022575, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3297745739377467, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.9133054238682194, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3823134492110842, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8185055301407276, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9682813519639866, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7271405346543809, enabled: true}
-  - id: 4024
+      - {innovation: 0, source: 0, target: 5, weight: -3.5031824975018266, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.07914697401425586, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8645458360524082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.476886144532789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3683397715484455, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2983216667213275, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8430080293511568, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6439799079789208, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7413389960935977, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.897351835856661, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.1070486592039503, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2075888443594004, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.039829175090423, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0294640475952326, enabled: true}
+  - id: 10019
     inputs: 5
     outputs: 2
     nodes:
@@ -599,324 +489,412 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7160386932924909, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0630953492015267, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.18786261609132304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6639029154789422, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4025
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.571731825944279, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9100548118772964, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3220098200712462, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.6445244328782627, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.10660695284879518, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.672981962196382, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3676052159086539, enabled: true}
-  - id: 4026
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.24636724639769292, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.22444222960814042, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.13579172507367698, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.712866410652105, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5594905809321142, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6706684975183802, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8093201327070096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3391141093351908, enabled: true}
-  - id: 4027
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4329817373731806, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7263532250994684, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1814326335903096, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3983054134979298, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0441981862778684, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4028
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9588263690626477, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.288452079536868, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9378670418318903, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.915081081041863, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.9508364011010046, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5094201759248471, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3818598630715797, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0502456879651414, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.04532434198870358, enabled: true}
-  - id: 4029
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4782354162882663, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3361935322179104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3768417735358978, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.22504349936828272, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4030
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48326928106584993, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.04156996030069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3877093097993853, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9705676991734822, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4472580069581791, enabled: true}
-  - id: 4031
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8991743865978923, enabled: true}
+  - id: 10020
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.239174954783512, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9676553943172856, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07744055402855832, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6222729577798611, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.899850717773587, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18337053688897842, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4553808226496858, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1197395847860279, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5830140941187801, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.236898184371849, enabled: true}
-  - id: 4032
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.6811179377247436, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.45369096876790804, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07751248709871811, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8033955343307047, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8135226831710298, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.8457157534601694, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8645458360524082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0633837275977576, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9701755771493625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9585194010827945, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.833899875684641, enabled: true}
-  - id: 4033
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.030491678043856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7829578299190378, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9591339525557788, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6094777148836072, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2764091896429615, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8248231006250093, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4472580069581791, enabled: true}
-  - id: 4034
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3315657734111195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7160386932924909, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07751248709871811, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146449047422229, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.36236531672866, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47486175671355835, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7488454981383306, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.029135612946439, enabled: true}
-  - id: 4035
+      - {innovation: 6, source: 1, target: 6, weight: 1.2983216667213275, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9890945412209396, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9219566876106353, enabled: true}
+  - id: 10021
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.2967697674960705, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7160386932924909, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.18800242955863647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6479411964531496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6359661706553807, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.18786261609132304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.48451194710908596, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8980719081758486, enabled: true}
-  - id: 4036
+      - {innovation: 0, source: 0, target: 5, weight: -3.201245454925651, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3326476879024399, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.021935192728580133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.481194221662111, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0264804061077728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1815040563003165, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6036119273611722, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5070977940423739, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4734761781896644, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9984888961409368, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23326182173163656, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4692208938255562, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7207120219703684, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8259709416723781, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.0829585813319174, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9519506749657859, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.13601092944994, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.37549037727024925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10024
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.030491678043856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4727189600210284, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.10252722708153583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9077756294446586, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5830140941187801, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4037
+      - {innovation: 0, source: 0, target: 5, weight: -2.167130682081223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3326476879024399, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2977875996681485, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5645647010923149, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0864227922754683, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1880191726859775, enabled: true}
+  - id: 10025
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9632559013578383, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.476886144532789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5573344529167508, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7894367443014498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.475278438845307, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3187118236104212, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -8, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0250485939722869, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8954547453427515, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.3887523777344835, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8880387284803968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2492104374554474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2720155893085004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3326476879024399, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.002572236133209, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5709503252514043, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8362718598795886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.986737380088178, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.553859969560596, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5311266653760436, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.022384954209805574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.015395924464471133, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9577218537300682, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4640102410514455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9794652606613398, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5914113532910161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5885807339437117, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4401848082778201, enabled: true}
-  - id: 4038
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1030643770707305, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2051189505889046, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1621924601632618, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2360909489087295, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1049038414506499, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6824874761834936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.24792927582423174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.535659330383947, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.516268747140761, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8511673140778786, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.11743704294351165, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5266827190102297, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4871473542653813, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8362718598795886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2158745371372859, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0610636365210793, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10033
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2629052708596059, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18967822411494129, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4472580069581791, enabled: true}
-  - id: 4039
+      - {innovation: 0, source: 0, target: 5, weight: -2.0582170415635566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5079424886118039, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.704832570197339, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1181252702133153, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3232819547319734, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.02267139065740853, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.5710754783665999, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7889267229601398, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9080357909749464, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1880191726859775, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3144085856492354, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5642076191959063, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15354331097278387, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6079171706138191, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.15225329378021824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23899478042249425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7585561828685117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.28066556226346934, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6973575656608846, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.372196657249906, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4216413221228392, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1474272933892669, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.535659330383947, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.09167655826775079, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6036119273611722, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8061792145490692, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8467455074480779, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8880387284803968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -6.340379990242493, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.510448063868552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10038
     inputs: 5
     outputs: 2
     nodes:
@@ -925,42 +903,350 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0874561722889378, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4536018671681998, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06486076622450276, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7745022966074927, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3423730435227346, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4821765757239989, enabled: true}
-  - id: 4040
+      - {innovation: 0, source: 0, target: 5, weight: -1.3144085856492354, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5213475288419669, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.237889431492374, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6920855647105462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1002400991852075, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1815040563003165, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5834152118010751, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.0829585813319174, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.030702684406947456, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.531928282193583, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2570896002280001, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4444635378597994, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0223593768355879, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3950765092855626, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.216457860922437, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0535198033184003, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8268131735666804, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3453630436797531, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4871473542653813, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.017000717127656495, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5506315846307994, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.763827520459027, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.205689469695501, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7218179977026808, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.09728519678812964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5101459642279116, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.216457860922437, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4370574919078917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9257007671965138, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.46245136415695753, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7712714439950558, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.0815714825308302, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0761178284304207, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0582170415635566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5070977940423739, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.96884255258222, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1880191726859775, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6246277650287473, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23053318227542235, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4316793748222596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.863149837938563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6564508620383488, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6987476656877873, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8999595647778484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4843961697240826, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.234806740418186, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8645458360524082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9941835023353038, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10047
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.156562710812508, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2698250086752152, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.11027321528418366, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2345558356096354, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4156834082609486, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0414082575132753, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4728848557552676, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.5349366484441287, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.021935192728580133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8815473904812638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.493070334628481, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8238459052109919, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7347141132514674, enabled: true}
-  - id: 4041
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.27163103322590326, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.1906666948330653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1407625970527251, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9635599712072693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1880191726859775, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19253139432361144, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1619828867574078, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4390231347812175, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.868212279339327, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.364363429947205, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.962173253283757, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2946396278966922, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5447585502721635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29062892754571923, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9346176131127033, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5837861012327437, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0610636365210793, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.14993751475959405, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.9661095164311237, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5573344529167508, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9519506749657859, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20308803998838165, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0086018082932118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2946396278966922, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6982542542722876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4197298175494143, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5512816677776957, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9092527039621994, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.868212279339327, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9361290978791241, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.24195595232881628, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8032142420160142, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.17307843765570197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1841463472897923, enabled: true}
+  - id: 10054
     inputs: 5
     outputs: 2
     nodes:
@@ -972,39 +1258,171 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.15653204946831, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.023879476370363, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5584456404497344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.25922397270914344, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5676052797474456, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5830140941187801, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.021935192728580133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6293650178642933, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.09966837843242449, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.535659330383947, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4042
+  - id: 10055
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7027927954321439, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.518899606342776, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3387943403908984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.1277421844130697, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6574828866304234, enabled: true}
-  - id: 4043
+      - {innovation: 0, source: 0, target: 5, weight: -1.980050350997141, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29019376446578815, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.535659330383947, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9941835023353038, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02850443376440545, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5573344529167508, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1619828867574078, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.868212279339327, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2946396278966922, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3326476879024399, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.0829585813319174, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.4482371673528502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.242084446188485, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9781261391430618, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8681894810219004, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3050327739408889, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1619828867574078, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8938760732425153, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -8, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.19425378446802333, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6342447221515652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2946396278966922, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5594905809321142, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.239176536896902, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6346027211431136, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.42840627164732326, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7888277534763561, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0582170415635566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.334335181564132, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7712714439950558, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2291855228300443, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4896353279506329, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6673334063754313, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.0207808638839895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3056616687300327, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8645458360524082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.07716064558484015, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6885350332070546, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.640647950287054, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8926990919558689, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10062
     inputs: 5
     outputs: 2
     nodes:
@@ -1012,43 +1430,21 @@ genomes:
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.022384954209805574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.357902857397967, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6550520603435679, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4640102410514455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.2259415053442715, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8492320853726969, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4044
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.030491678043856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7829578299190378, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.42708206573650065, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9687591206319722, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5293137489587754, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5258520295500522, enabled: true}
-  - id: 4045
+      - {innovation: 0, source: 0, target: 5, weight: -1.6036119273611722, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4871473542653813, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4473375472887773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3755773410473973, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8880399273552967, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2112905211514315, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1815040563003165, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9239574569287119, enabled: true}
+  - id: 10063
     inputs: 5
     outputs: 2
     nodes:
@@ -1056,197 +1452,153 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.0757471273399215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.022384954209805574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6553723091904131, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4640102410514455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.06217743347651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.782193133046023, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4046
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.032348446480602644, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9040508493288439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5076882148748205, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.40129245559618676, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.32339589499975246, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8251439151565387, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3325796615406888, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.032783734652027996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.928611778821625, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6781703962870034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1002400991852075, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2396032941268874, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.17165015082135293, enabled: true}
-  - id: 4047
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10064
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.33028220877366943, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.04156996030069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.420464354542443, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9705676991734822, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8110082068770761, enabled: true}
-  - id: 4048
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3315657734111195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.45369096876790804, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8022105248775409, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6038232616166703, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6844068492859146, enabled: true}
-  - id: 4049
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.030491678043856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4727189600210284, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.703285006822526, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5830140941187801, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4050
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.443295309167397, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.0916066822390857, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.09450658295527936, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5559850410698349, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2496582759867676, enabled: true}
-  - id: 4051
+      - {innovation: 2, source: 2, target: 5, weight: -0.08992318233352406, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4559026698802296, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9941835023353038, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1049038414506499, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.27163103322590326, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29062892754571923, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1843721182648057, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8362718598795886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2368986270445055, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.42881049170617636, enabled: true}
+  - id: 10066
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3265049417362835, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.03887940914696926, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7461894852093676, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.287126722018649, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2360909489087295, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.049022446366714, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6256626140892452, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5602360659310579, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.620346226674593, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7424646790528748, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3325796615406888, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4052
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6959273636743801, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5923869515291713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.136979504428259, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8458653229797388, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3240327756813377, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1386539096621466, enabled: true}
-  - id: 4053
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5070977940423739, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.121522775687959, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.999321248535285, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.883571447921937, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.216457860922437, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1880191726859775, enabled: true}
+  - id: 10068
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.022384954209805574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.31720828865781, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8986849390964899, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8248231006250093, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8476995881840488, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1758779936522123, enabled: true}
-  - id: 4054
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7712714439950558, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0761178284304207, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8704045344712936, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.365577818786747, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29019376446578815, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8645458360524082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8828231869583174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23899478042249425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9941835023353038, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2407613840441565, enabled: true}
+  - id: 10070
     inputs: 5
     outputs: 2
     nodes:
@@ -1254,461 +1606,197 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9622008767082096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.856232282715447, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6822327102261319, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16968146932455053, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8093201327070096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.41658225862647646, enabled: true}
-  - id: 4055
+      - {innovation: 0, source: 0, target: 5, weight: -1.163579594249434, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.14914225894915956, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.032783734652027996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3655411796963088, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.446360449026428, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3442552223424225, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3674122562532207, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10071
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.014682181079021361, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5923869515291713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0491147628734847, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3983054134979298, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2971974518303773, enabled: true}
-  - id: 4056
+      - {innovation: 0, source: 0, target: 5, weight: -2.04239831266389, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9828966063220774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9519506749657859, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5785218917876831, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7806336402948061, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04083424075847497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10073
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9378670418318903, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9577218537300682, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.9508364011010046, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.681440791473916, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.25922397270914344, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3983054134979298, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4057
+      - {innovation: 0, source: 0, target: 5, weight: -0.27163103322590326, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29062892754571923, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8362718598795886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3170358781227463, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0610636365210793, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5311266653760436, enabled: true}
+  - id: 10074
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.9845433627887785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8237031717632428, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6036794040519378, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.6445244328782627, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.241387306081191, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.46262709961013054, enabled: true}
-  - id: 4058
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.443295309167397, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.9785012337092773, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0337213771451124, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1987576556173534, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8624845154816917, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.03651124292537955, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6758837108124292, enabled: true}
-  - id: 4059
+      - {innovation: 2, source: 2, target: 5, weight: -0.6046988407867582, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8937490296097723, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7173836183282714, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17004347482507826, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.90873347392606, enabled: true}
+  - id: 10075
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7906942327126204, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9577218537300682, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0591518177223356, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3983054134979298, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0106481702375594, enabled: true}
-  - id: 4060
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1454373405537868, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2316006190791176, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.5865094272201623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8734232706977256, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4986080231836165, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.02952641935506073, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5197266432850997, enabled: true}
-  - id: 4061
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.049022446366714, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0010955572051117, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.767136024257487, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9831011655525337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.868345681670704, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8624845154816917, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5914113532910161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.0354822688813354, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4062
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.801669107479149, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4885047636497915, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9378670418318903, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6045223470576517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.575237371995437, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.050375824972719085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7756294573563551, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.04532434198870358, enabled: true}
-  - id: 4063
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.443295309167397, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.0582170415635566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3684450116467888, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.969295560703922, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.449005660609643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.037295192357593265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5995217507793618, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.351047494235398, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6743189174212503, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.1062978729553885, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.772913035611647, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.476886144532789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3683397715484455, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1537533536622828, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4064
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1473031103925853, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4727189600210284, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4014852820358318, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9378032384699935, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1197395847860279, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5830140941187801, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4065
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.9449528282434447, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.45369096876790804, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07751248709871811, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7697680757695213, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.716533764464844, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3618727592082443, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0996789749684197, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7917619960046927, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.029135612946439, enabled: true}
-  - id: 4066
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7643784593656039, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1270550529899777, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.244917831185672, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6583136861421572, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4067
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7371700490386123, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6550520603435679, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6042181374251223, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.426275362970007, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0342511051031638, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2431547916513268, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.081388893181147, enabled: true}
-  - id: 4068
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.577815124478527, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7371700490386123, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5666574834295748, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6042181374251223, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.013319865200240866, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.472534580348114, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8093201327070096, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4069
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.920268769170335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.743433310681845, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4839821341277221, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0479955083226744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.611587220820474, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9018158166044201, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4070
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9378670418318903, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5923869515291713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.5578311388018258, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.25922397270914344, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2971974518303773, enabled: true}
-  - id: 4071
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3315657734111195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4443885072979098, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07751248709871811, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.716533764464844, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.45117579415813874, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1865346267033572, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4072
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10077
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7829578299190378, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5629641798558588, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8624845154816917, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5001007382997678, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8248231006250093, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3893076740198773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.545629855773066, enabled: true}
-  - id: 4073
+      - {innovation: 0, source: 0, target: 5, weight: -1.3144085856492354, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3359251374332567, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.032783734652027996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7173836183282714, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.021262004178981, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.03872121926267763, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10078
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.9845433627887785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9100548118772964, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9831011655525337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.6445244328782627, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5914113532910161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.316350737720093, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.154285300697065, enabled: true}
-  - id: 4074
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6646584936222746, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.767136024257487, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7368669343586105, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8624845154816917, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6583136861421572, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9271040678784703, enabled: true}
-  - id: 4075
+      - {innovation: 0, source: 0, target: 5, weight: -1.3144085856492354, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6046988407867582, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4680602026197613, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.097605236967963, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.90873347392606, enabled: true}
+  - id: 10079
     inputs: 5
     outputs: 2
     nodes:
@@ -1721,412 +1809,412 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5379446723194614, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.021935192728580133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4473375472887773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6319824106897305, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4076
+  - id: 10080
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3315657734111195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9225394901977224, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3614820107951384, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9831011655525337, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.9133054238682194, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7408374257838415, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7612853403516546, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.029135612946439, enabled: true}
-  - id: 4077
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.60694572120203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7829578299190378, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.015066372471583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5021017784097408, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4320523373408862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.3144085856492354, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6898318779013584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3655411796963088, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.5095428773347785, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9843879349060594, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.027870539268287316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2360909489087295, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.0712283891842157, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.13140181457266653, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6374716735666064, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2361905371265933, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3983054134979298, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3893076740198773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.0794038464476277, enabled: true}
-  - id: 4078
+      - {innovation: 7, source: 2, target: 6, weight: -0.34725211505429465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5772003829097794, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5314890297214386, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4871473542653813, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9564840662947447, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.868212279339327, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.593547380593408, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.535659330383947, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.2982817687969246, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8999595647778484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3056616687300327, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4093275762769033, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9955634864061532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5092975478584189, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3028079117069786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10084
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2405249051367537, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5016355577334262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.002572236133209, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.476886144532789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8433672812955186, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.583506250923364, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.330299712359536, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7829578299190378, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7123617138312963, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8248231006250093, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3893076740198773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4079
+      - {innovation: 0, source: 0, target: 5, weight: -0.27163103322590326, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29062892754571923, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6050227930327177, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4654678437399693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8362718598795886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8623902420890626, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0610636365210793, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5311266653760436, enabled: true}
+  - id: 10086
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.08508958047122361, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.19425378446802333, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6980755389798246, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5749011048226795, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2887359915663308, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6374716735666064, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8890975418269753, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7341189838306919, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3784918435258249, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.34725211505429465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.17307843765570197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2276812921823435, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23316727596403075, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9261425255795714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6042181374251223, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.1385338171030766, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3608396498217248, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8815199182677775, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8868424057608095, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0106481702375594, enabled: true}
-  - id: 4080
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.141184835835778, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1056670238518675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.08983820446718271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9392867486667758, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.9508364011010046, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7793971044801657, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.25922397270914344, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.18786261609132304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2431547916513268, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0969880748929495, enabled: true}
-  - id: 4081
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2130191322955971, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4121018560393443, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2548004622251407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4013380328521234, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9194778381871374, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1815040563003165, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3005029198708982, enabled: true}
+  - id: 10089
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.987089722086952, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2629052708596059, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6933702726507711, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0068567159563584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4096976921031323, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2971974518303773, enabled: true}
-  - id: 4082
+      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.032783734652027996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5572918739261532, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
+  - id: 10090
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.642888663391985, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2312639974151405, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.972920159680941, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8677021662755828, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8984960616825477, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4066078080593143, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.715588162189825, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4083
+      - {innovation: 0, source: 0, target: 5, weight: -1.3144085856492354, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9599156787074983, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.05913448863255999, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6551416365125217, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7652632362030318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7173836183282714, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1002400991852075, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.03872121926267763, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13410319746070598, enabled: true}
+  - id: 10091
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3679280335193296, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9154648068022575, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6868418102479771, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.9133054238682194, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.6605165619933, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.1731581688056898, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3410324193628476, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7271405346543809, enabled: true}
-  - id: 4084
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6528941116791025, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4744778934105518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9149299168230646, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.7190401107754045, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.9312833339110806, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.27400375484057377, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.002572236133209, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.476886144532789, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1921723894545357, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3893076740198773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.645667996587327, enabled: true}
-  - id: 4085
+      - {innovation: 8, source: 3, target: 6, weight: -0.7841404403318291, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7671973333845608, enabled: true}
+  - id: 10092
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.5641041958444353, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8389977817139116, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4740955283782016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.420464354542443, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4890760702588122, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4472580069581791, enabled: true}
-  - id: 4086
+      - {innovation: 2, source: 2, target: 5, weight: -0.6046988407867582, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8645458360524082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.464917184090114, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2983216667213275, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9941835023353038, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1705073183511945, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3315657734111195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0445476570087258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6952356032191324, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0081434541976817, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7623091766244516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3955099370233603, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7917619960046927, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.427160158659583, enabled: true}
-  - id: 4087
+      - {innovation: 0, source: 0, target: 5, weight: -1.8999595647778484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2983216667213275, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2597677816727018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2360909489087295, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4625020212791155, enabled: true}
+  - id: 10094
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0345321897974706, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.136899786453169, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.18390386792981062, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0081434541976817, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.650093561162798, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3955099370233603, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.092947928662166, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.851020284881313, enabled: true}
-  - id: 4088
+      - {innovation: 0, source: 0, target: 5, weight: -1.6036119273611722, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29062892754571923, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7323505944326871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -7.14971786407658, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6450917129216032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1654782562298063, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.21047649265080937, enabled: true}
+  - id: 10095
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0558025724594677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.08508958047122361, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.021935192728580133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4473375472887773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.594977017672081, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0457150238924124, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7318098992620471, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1815040563003165, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5749011048226795, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.6236094250882223, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7044789257370825, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.31093342347968717, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7712714439950558, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6697442254267678, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3206996474424, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6937192223250076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3682453239383875, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9428619447690301, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.724780504995557, enabled: true}
-  - id: 4089
+      - {innovation: 8, source: 3, target: 6, weight: 1.2483187544552297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6466419728054564, enabled: true}
+  - id: 10097
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.454524424526082, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.767136024257487, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5727457683335849, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7055014249619176, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3133946412750578, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.307238531668132, enabled: true}
-  - id: 4090
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2629052708596059, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5923869515291713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.159662953819645, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2073479397809399, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2971974518303773, enabled: true}
-  - id: 4091
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.058124300118224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.043924544544747146, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07751248709871811, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0081434541976817, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1859602456873555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.716533764464844, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.270452016078779, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3590208064650148, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1987352422253474, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7203084797806318, enabled: true}
-  - id: 4092
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9313823966725994, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9100548118772964, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7089217417646954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.6445244328782627, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4522556811852874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1935889355672344, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9904490321412183, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.45047879951661285, enabled: true}
-  - id: 4093
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4687348666365563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2629052708596059, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7036418220190328, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.164902966895062, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0068567159563584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.199508154486991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2971974518303773, enabled: true}
-  - id: 4094
+      - {innovation: 0, source: 0, target: 5, weight: -2.9312833339110806, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3290063145355089, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.041649418422675, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3473823296702316, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7173836183282714, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3023009364652718, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7729049483325878, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6918670243692576, enabled: true}
+  - id: 10098
     inputs: 5
     outputs: 2
     nodes:
@@ -2135,42 +2223,20 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.552676145111653, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7345147953171582, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.004281250042345253, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.6445244328782627, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.30095083312206, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6622417533050503, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.672981962196382, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3676052159086539, enabled: true}
-  - id: 4095
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.443295309167397, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.980050350997141, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.52798480432898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.28778329538282765, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3396582998412248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.29019376446578815, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.793746235681189, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7586720335033657, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7412928473672045, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.6700559509614334, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48158064120606137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.649325676527298, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2375237104435722, enabled: true}
-  - id: 4096
+      - {innovation: 7, source: 2, target: 6, weight: -0.23899478042249425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5780191235127368, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1049038414506499, enabled: true}
+  - id: 10099
     inputs: 5
     outputs: 2
     nodes:
@@ -2178,115 +2244,77 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.030491678043856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5130391829519136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9154648068022575, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4982859540681237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9549507878276422, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.3823134492110842, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4881613832680224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0839888470270325, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3893076740198773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5133564495104193, enabled: true}
-  - id: 4097
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6362176019258703, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7301517255970587, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07751248709871811, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6878929769578882, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6340119877112462, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3325796615406888, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.5349366484441287, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9217132102366734, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6748339073331165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4473375472887773, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.1865540104429493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8728044802960182, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6903484707647505, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7722148010011727, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.029135612946439, enabled: true}
-  - id: 4098
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5957391743501019, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3466754188026062, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8680010220230063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.31598739113482877, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3325796615406888, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1829793209876436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.1304901490122788, enabled: true}
-  - id: 4099
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8914271682978312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9100548118772964, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4210829897439394, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6502703528496099, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.382354829983544, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.059952114043512, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7347153182640048, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6233991144865855, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.619386839680604, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3676052159086539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.08131828581945766, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 9
     created: 0
-    members: [4000, 4001, 4002, 4003, 4004, 4005, 4006, 4007, 4008, 4009, 4010, 4011, 4012, 4013, 4014, 4015, 4016, 4017, 4018, 4019, 4020, 4021, 4022, 4023, 4024, 4025, 4026, 4027, 4028, 4029, 4030, 4031, 4032, 4033, 4034, 4035, 4036, 4037, 4038, 4039, 4040, 4041, 4042, 4043, 4044, 4045, 4046, 4047, 4048, 4049, 4050, 4051, 4052, 4053, 4054, 4055, 4056, 4057, 4058, 4059, 4060, 4061, 4062, 4063, 4064, 4065, 4066, 4067, 4068, 4069, 4070, 4071, 4072, 4073, 4074, 4075, 4076, 4077, 4078, 4079, 4080, 4081, 4082, 4083, 4084, 4085, 4086, 4087, 4088, 4089, 4090, 4091, 4092, 4093, 4094, 4095, 4096, 4097, 4098, 4099]
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
     representative:
-      id: 3968
+      id: 9915
       inputs: 5
       outputs: 2
       nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.6330523185618127, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.48374268375282664, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.08983820446718271, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.1257609524053718, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -2.8851301044294737, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.536068530854328, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.5287222621005028, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.18786261609132304, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.916855587030456, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.31827296181086884, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -2.0582170415635566, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.3086563470153476, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.35869943638875385, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.0850352202805225, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -1.626436937577068, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.14671113640038347, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.045598886872433575, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.535659330383947, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.0109509206856953, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.5311266653760436, enabled: true}
+  - id: 20
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10066]
+    representative:
+      id: 10066
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -2.3265049417362835, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.03887940914696926, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.477306819258806, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.011671466391711, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.7461894852093676, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -7.287126722018649, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.46077422581071026, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.27510015839622, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.2360909489087295, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.862491794414246, enabled: true}
 champion:
   fitness: 10
   generation: 9
@@ -2354,4 +2382,64 @@ history:
   - [37, 10, 0.46868587864884176, 1.3370303417333835, 0, 3700, 1, 6, 10.09, 0.07]
   - [38, 10, 0.7181234885445739, 1.8616240226758862, 0, 3800, 1, 6, 10, 0]
   - [39, 10, 0.5033505105795784, 1.7450896814516055, 0, 3900, 1, 6, 10, 0]
-# checksum fnv1a64 2672dc27c3c3438b
+  - [40, 10, 0.6437490390103049, 1.845338931914894, 0, 4000, 1, 6, 10, 0]
+  - [41, 10, 0.794927835779053, 1.8218623575149047, 0, 4100, 1, 6, 10, 0]
+  - [42, 10, 0.8031888966418171, 2.057525584292489, 0, 4200, 1, 6, 10, 0]
+  - [43, 10, 0.549591523653217, 1.6532636325393326, 0, 4300, 1, 6, 10, 0]
+  - [44, 10, 0.4116592411032105, 1.3921472613302448, 0, 4400, 1, 6, 10.01, 0.01]
+  - [45, 10, 0.5599682232879162, 1.813912540861886, 0, 4500, 1, 6, 10.07, 0.07]
+  - [46, 10, 0.7130254776383347, 1.8199981310630333, 0, 4600, 1, 6, 10, 0]
+  - [47, 10, 1.0244869304051647, 2.3408822393985567, 0, 4700, 1, 6, 10, 0]
+  - [48, 10, 0.8577869502481796, 2.090958720722075, 0, 4800, 1, 6, 10, 0]
+  - [49, 10, 0.437183363480708, 1.3381521578828801, 0, 4900, 1, 6, 10.01, 0.01]
+  - [50, 10, 0.7539081367635141, 1.6216711574136076, 0, 5000, 1, 6, 10, 0]
+  - [51, 10, 0.4847941408326253, 1.5211907020446331, 0, 5100, 1, 6, 10, 0]
+  - [52, 10, 0.7371467630629153, 1.9437870068660457, 0, 5200, 2, 6, 10, 0]
+  - [53, 10, 0.6510292710129151, 1.6966166303165071, 0, 5300, 1, 6, 10, 0]
+  - [54, 10, 0.6147078936905064, 1.5901681124754559, 0, 5400, 1, 6, 10, 0]
+  - [55, 10, 0.5528195055178561, 1.6568263203386326, 0, 5500, 3, 6, 10, 0]
+  - [56, 10, 0.5905545018281128, 1.6427755010379443, 0, 5600, 2, 6, 10, 0]
+  - [57, 10, 0.6763965496512163, 2.1233820197435125, 0, 5700, 1, 6, 10.01, 0.01]
+  - [58, 10, 0.5143329751389824, 1.612391866260913, 0, 5800, 1, 6, 10.01, 0.01]
+  - [59, 10, 0.6302358397821266, 1.8126870714849743, 0, 5900, 1, 6, 10, 0]
+  - [60, 10, 0.6442385784500807, 1.8478605050538144, 0, 6000, 1, 6, 10, 0]
+  - [61, 10, 0.920742022813474, 2.3722040187944735, 0, 6100, 1, 6, 10, 0]
+  - [62, 10, 0.6598216285117268, 1.960114322476664, 0, 6200, 1, 6, 10, 0]
+  - [63, 10, 0.46761343599902283, 1.4695046054118175, 0, 6300, 2, 6, 10, 0]
+  - [64, 10, 0.463322658826551, 1.5332333300163308, 0, 6400, 1, 6, 10, 0]
+  - [65, 10, 0.5942466795576677, 1.6303325768487118, 0, 6500, 1, 6, 10, 0]
+  - [66, 10, 0.710252750300959, 1.864030828191633, 0, 6600, 1, 6, 10, 0]
+  - [67, 10, 0.4688607217144328, 1.3836852631390109, 0, 6700, 1, 6, 10, 0]
+  - [68, 10, 0.3274752046653853, 1.1120179898666502, 0, 6800, 1, 6, 10, 0]
+  - [69, 10, 0.4034402170526446, 1.59778227482356, 0, 6900, 1, 6, 10, 0]
+  - [70, 10, 0.4753329916598576, 1.7947346059976368, 0, 7000, 1, 6, 10, 0]
+  - [71, 10, 0.7636025771060087, 2.235493808771535, 0, 7100, 1, 6, 10.01, 0.01]
+  - [72, 10, 0.5764812928619106, 1.8291409860683485, 0, 7200, 1, 6, 10, 0]
+  - [73, 10, 0.5946970941458234, 1.719964112282299, 0, 7300, 1, 6, 10, 0]
+  - [74, 10, 0.5732409922607288, 1.6500925502981145, 0, 7400, 1, 6, 10, 0]
+  - [75, 10, 0.47014800228071435, 1.5451808485074496, 0, 7500, 1, 6, 10, 0]
+  - [76, 10, 0.7097341679689567, 1.787285730869846, 0, 7600, 1, 6, 10, 0]
+  - [77, 10, 0.858024622161752, 1.8477889608381257, 0, 7700, 2, 6, 10.01, 0.01]
+  - [78, 10, 0.6210202299471503, 1.5466354794194557, 0, 7800, 1, 6, 10, 0]
+  - [79, 10, 0.5838202770292351, 1.4649975942997422, 0, 7900, 1, 6, 10, 0]
+  - [80, 10, 0.5642920626069934, 1.525974556833142, 0, 8000, 1, 6, 10, 0]
+  - [81, 10, 0.53304433851973, 1.4048894023342766, 0, 8100, 1, 6, 10, 0]
+  - [82, 10, 0.7278756674345069, 1.6478008196135758, 0, 8200, 1, 6, 10, 0]
+  - [83, 10, 0.6951394551060726, 1.6667881749879354, 0, 8300, 1, 6, 10, 0]
+  - [84, 10, 0.8109360633672548, 1.7527904892435606, 0, 8400, 1, 6, 10.01, 0.01]
+  - [85, 10, 0.6457515819656672, 1.5166886761047726, 0, 8500, 1, 6, 10, 0]
+  - [86, 10, 0.8994693290358797, 1.728226921952196, 0, 8600, 2, 6, 10, 0]
+  - [87, 10, 0.8186995690466091, 1.8048292862914526, 0, 8700, 2, 6, 10, 0]
+  - [88, 10, 0.824068732180286, 1.8468895677454629, 0, 8800, 1, 6, 10, 0]
+  - [89, 10, 0.3786073726867027, 1.284743267340177, 0, 8900, 1, 6, 10, 0]
+  - [90, 10, 0.8822502099987101, 1.9664575587104363, 0, 9000, 2, 6, 10, 0]
+  - [91, 10, 0.6580273359643036, 1.539288922430711, 0, 9100, 2, 6, 10, 0]
+  - [92, 10, 0.6426645330503482, 1.679522514378403, 0, 9200, 2, 6, 10, 0]
+  - [93, 10, 0.8129308032615625, 1.7019080990544313, 0, 9300, 3, 6, 10, 0]
+  - [94, 10, 1.2346022807330057, 2.61417718971594, 0, 9400, 1, 6, 10, 0]
+  - [95, 10, 0.6525987403491073, 1.7462197761644527, 0, 9500, 2, 6, 10, 0]
+  - [96, 10, 0.8043937452406373, 2.1985507488071887, 0, 9600, 2, 6, 10, 0]
+  - [97, 10, 0.7878455023270154, 2.0439547351931644, 0, 9700, 1, 6, 10, 0]
+  - [98, 10, 0.5323174750971161, 1.6496463109052761, 0, 9800, 1, 6, 10, 0]
+  - [99, 10, 0.7724128934166127, 2.112594848590387, 0, 9900, 1, 6, 10, 0]
+# checksum fnv1a64 9dcc251ff841f194

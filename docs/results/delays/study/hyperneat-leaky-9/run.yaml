@@ -1,4 +1,4 @@
-# checksum fnv1a64 dc9ff41db40133fa
+# checksum fnv1a64 39247df381f5972c
 taugait_run: 1
 run_id: hyperneat-leaky-9-13458f54
 method: hyperneat-leaky
@@ -14,3 +14,7 @@ sessions:
     build_type: RelWithDebInfo
     setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
     started: 2026-12-24T12:37:37Z
+  - commit: d7754b214ff3742ce3d2b8270618509f02512b82
+    build_type: RelWithDebInfo
+    setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
+    started: 2026-12-24T13:39:19Z

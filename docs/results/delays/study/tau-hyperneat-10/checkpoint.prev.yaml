@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 27
+generation: 99
 inputs: 5
 outputs: 4
 config: |
@@ -48,2975 +48,2295 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 3333542162903509880 10221266666342687849 14449143571894714841 10691014119284769131 7012268910361439038 7755617819268899461 12714067785879043922 4689916092078997044 15457142414693110245 1463567422405625116 2313584983919286487 4298325321495998219 10793630468675599044 3436046540100223148 15262871811110413008 1908135342446511914 10430532949904806331 9429690830909591375 12268793530102362586 6445748955281835091 10500286679926324936 11984454656472916764 9338814937524172116 3624239295429614108 409682498872293227 9587096387808461767 10220896297512490821 15929642864895562921 6496428993328176854 5997046679361176106 8872227232180245477 18008056310646872374 5835831217160266928 9273119161743083607 7024816902333287897 17297561060531403222 3817114091083532119 17559958547206951370 8987996136933708340 13595695141228551921 16107846529800938670 14403803632841807220 8221932171591844079 18398751853739408539 10604956977096908226 8916755174289846796 11679308485155835744 12249710065974450211 9067421655756948568 15342490595757323687 11864208143559051512 13780909779216390020 16429399462720885648 5869812678018002580 9083131570398435719 15952250005917842314 7273611400129500636 15788371642345959793 12072459234459784206 17925403141953672223 1988803831911612635 3262073175907102567 3566627776090248221 13697050961788822480 8650505418233484173 6514426904044584261 12677011047800162593 11766510222010046426 12329503021271541126 11277634164457024765 8749544138534009068 6332797847907860305 14362577673534928646 11382096771908114226 773227898388242298 14627631883794407598 605951723025728250 8562228844619028049 1752358062977420714 15398467202059949967 4937673777966092214 8940185883927615740 5721701209152917226 7749851925359429978 16161115411370600444 18279490933348599451 8423455583783453375 14692908568493562001 1422311417834084779 17594048567683286645 3979669888664511902 14436649311809695730 17973424578393736615 5283555288850511431 12711752004396429333 13942507626433115377 6565279972202000200 9439576318483531140 521440148538483107 18209775260150729226 2138323783434537250 5992239479466044138 1826505712482915954 6541936537382085759 14451474516590674396 14408412688909037227 325726265282553493 7332524006235197992 16557056363229896509 18051958807891093458 6489888578340320391 13544781483988890883 4176909544292703881 14433113477874368100 4356142541068613674 7480036061766572133 18243350871632124217 9254561830089015481 14754361350779687125 12613583958260722471 8239292897202952458 11592598795367343174 5080041054077110502 15077504428904486344 11548998774746676188 11730523013159328331 12053693203458690007 15334155533124856088 8267958776052355357 17374049539199079138 18164566935140153313 9032951054270956178 14884430474776755452 2134656457603646761 3779431828561659143 3685211185556207683 17519595493185399042 7356989119053719594 7287159066183194132 16861540931002389159 1348248365106530399 4973390005478340431 17464710306496832656 8707009567480927486 9344223376531049092 804805382151941566 9217509736718206240 4038902208286939054 16161897742430024221 5533093819026434324 4484297362995781638 12825973080416203651 10107245723705917518 16405952930313834552 14645048100230172141 6066657240701393641 3042026100816580854 3261660447038636732 5759073028373891024 14261943560577144860 7867735144837778450 6843676477262253820 5481859172035947346 8603976192379784761 6396511160988750017 5021588390012622258 10158987761955985330 7065176061305614738 8789642663614179625 6460498014652497854 8687195146089156009 4006248830510232998 1073938806353874087 9604632787924413828 12315644250829457955 4691036473924510128 8137794273627877380 3756404286606812566 12725566245196201641 8616182998025676097 6797516551314689756 8897691810807648818 6439543958840382531 1102247082294385361 8287184462897826665 12761957849370912481 4024763776951797853 4685706447940933234 16899693064034663260 9490952143167217286 14577872930541249323 18082164337184526037 10239952740059640919 4076629704921118535 8088032672055753024 12367440462197874042 17550501632194467809 17979130045061855855 11749801170124049083 12049131727863152854 9188082228099328845 11684572440469453938 4784863255669241628 15726921940546399520 16495406954111095548 5595854405036666209 7962256104864737194 14509052124665057149 18041261969612341682 1440999085152889347 13277924064282586739 16909763573032270049 4197883096185805658 9492260529682827904 17100160876313643699 6046700129687308957 2504504736867847304 13654999000513814482 11019146959656341578 17671889443307859798 13176783393667993790 9461343164475857947 7560874182724187300 7428027676449705547 2835936837381017664 16472099505109285569 12968802997788680247 10523584662633495752 4592977525964242672 12260671177770255016 8007271767702588371 1507635227051211799 6777403364596609278 7879588618228815669 8124870925965470302 520846962749542696 15613616565884398430 18109911603530640939 1014102116373131431 15809012384457747876 77168380761903824 14665750674945038303 3404332622177260311 9856201094839834649 14102070375060074947 10021765371294941163 7134632093287289889 17402749888122956600 3390891201937022493 9513116398174615116 16120023011676649173 8451293555810405421 7552284235031359098 7124932206092006580 3540674198326094281 9979251957421113653 943936417016761928 2613317072120017030 4764757851749194823 7314906201653698500 1243264852124184753 16114242201800304174 13026118953987320450 13125178267899283890 295036696302670324 2058236133249877431 2333690085938159086 1509890647144408688 15015471668856021930 2894029351848826663 9621688684834548857 15629666643074314436 17989481471281481790 15133757929339904373 7899417174619347906 2159973723158162389 6129395170175595845 16937098663572595111 962702416692570204 2793332373080175850 12261624815693635032 14394220685807203049 12260127868466630061 14126183311038091601 3899539179413019320 5349852876062832257 8643981693554635611 8381508369424717248 9218574216789278031 16604401852793674391 2200199695317539720 695987284065579683 13499731333961140670 16441682673644891570 8118724164922031512 12017836502446918077 16027471122256907358 2021813298548838522 16867958027014045860 12402267442936249899 13585155794082528623 1697694613411858382 3909522221886945887 17211410270265959231 11336375811521053894 2100720559976021904 15921168622599186071 8646674517721504631 9289208742789945821 4755437401917110343 7937111547570425007 1671659779155398485 14
-next_genome_id: 2800
-next_species_id: 52
+rng: 14852348110974402203 13923253208584701378 11711223901173958101 18085817184699183736 8981512673889108121 5218880883003578090 14742698708155239368 7527283690106962816 13342993188372027117 2636330111895150059 13191430433391485374 2550859540793068186 5793915765235115352 4871132986808366472 6245768704694323923 4257377672770431240 10786983745009923650 2661072357004696655 6003993276204691271 17836030933312654351 13760258105458305424 14966753768041059793 16545690946564896069 17639799687475973023 9174670177037540785 10944646115737329238 39908855761421535 1783810525543290268 112283061222364616 11574493724419641883 12091444273046133925 13406235703417387338 12869845529284018601 16649310772083604322 11140824192489582921 5838268535251713196 5540166935554217166 12038801546588592681 5305234055193582094 969693872828289721 1825504230716275929 11210528283567621442 5956261346621818767 4560479426898653438 16969023517708165954 10317737029739636376 13514138725283799126 16405081962438566576 13896695384563399935 2868629662382853945 209536964493083197 15049447335218601375 6813080134714600783 4812340338503222464 17467244293637954463 15620818258895646547 16444882232438481779 3338044793208296474 7165755338716849472 4576964032275831084 7303419332817019790 17718173318990962944 855680778058209506 9671902616654339532 2343299543295696421 17100460677205724191 14719668707903420271 1881537656657609819 792409604581885914 17723445903277580554 11098692259966093513 5280412489056337562 2651928349315008180 12140473127811853858 5946841941593763085 11815035528166740779 17932245246345255017 122542829749848312 3469350263830627834 4175722514894769849 15261588641468220360 8082655463775539517 15233126926480948862 11040664445704527125 908767561516202899 4215383650074153901 15164000918881018151 13042382714042724869 18143308036069973214 17403430955262006207 4266421292352076647 5094482362229058453 12931397449083472706 9807704335397036365 8851513357757514020 5058739036500563829 9051265887292996537 10146571560140041680 9998303616084564774 14818319946716641714 16193042296786966685 13458792895118084511 12773222817819641919 4363534567172204222 391517585750501821 924084459498621210 10834514328472656116 2686255042192481093 9801139735234957417 11640046875623774006 5724978913151890818 14653300550584711251 13140055454567579859 9430856322380156497 6482039110534970559 11459608989675814511 16309014513055322385 696456758145340932 127062965134555934 3593194601151439878 1090521342324869168 4593326779238864480 3909075911948819247 9766095566355684418 14766314386037229714 15523212736992254279 9345719886658338248 412377462440195033 1487897717708018890 11722804624846082253 7714889930121107965 2486538296189446887 4436197094020559200 17515619427319638645 1674748275263421119 7851972554629406411 9061546382944341235 2948294624772799438 14690512279834434438 776634168732400458 915261700835309439 8656061119072216273 12385000905903594307 5472638095881247597 17445982018124997447 15068239059570921206 6710727305698016752 2278947177840972238 15801731639450610431 1569860830219059427 13129216437656524705 13320028293957546073 2374355655815280577 13909078039623930996 13438585411293769361 17100588780995598530 13283790307268629298 4921540970229409982 12787287625535385440 5178426693318689666 10775609884863491487 14626636104111021730 11985562567281927227 5520466367162109321 14659913775277290196 7133961333360979532 14185736119753165874 6127343923987670342 16704925293855011574 6568018412204552132 6470234652348058810 11585240781170652847 1458071541489250247 11707286665385203642 8248566417740615578 3280636024144260165 16611236137424118767 18256924907776294396 4523022547421470940 7417108408527578445 18376828448313885503 11526075678497886976 5896983453890323400 12425981971695674828 7303618420230904347 6717816195235619746 9326938760432378544 9935109304958954637 231440288935969174 2148531906981162394 8644857601724677885 14135611428414233424 12616745080121244792 8568645867816134247 14746608066936125948 18435115387385676968 5329777734360129616 1440037735231223614 10948168073270992279 14963861561488816015 3343794821660433199 17240086129958207292 6890434178199511857 10270444631863675572 18378029219251409974 309887349792854333 5939186213954243404 4537532169338943997 537457923625179573 1306107171125270461 12638298271203455421 10844045089303257131 5977042591275710838 14379910261651100551 4913941790093386943 3514692117147015836 150216185379956790 223614873110231720 10898954794326246383 13494625417184953208 7404355264888267909 1647142393345099232 7005589984166949655 437418796549010576 14945627274361418631 7708090345280237711 6371135963916105784 10495825482826816832 9385769961787130642 2064174011843202812 17422261687416909401 5021636847825292047 18353356358656692463 8177589458444025540 865860418835182473 18340763888320133242 10550537128489867224 5240476635237301354 12056484364722591526 14808111537942275915 6292339635303380055 3642269878252638685 2323410630966095602 2060483768205985682 11714310254748732982 4400652002864872418 5822774863340753061 8210310406456581955 3949521308134628389 12812108740383347316 12794955134775053173 3324693019503776428 3555244317183789325 1704892682595325285 14192107074379275910 16773764743820371758 11312170809472056994 11157674523885101745 12615127792630705569 1332571200921332804 3569700031510061411 8262403330533918947 15819867202215866209 14659230605518798891 12304285771382232819 11933602130522411008 4498185856995396756 9642550387893333931 11203615605006206904 546793507707083883 9165640384507265110 14217725610488740188 8948484275667500571 15601213505588137339 11727388481278599935 3225942349208132243 9680075036903860535 6951579279509835403 11866233893759106142 18278192220970862348 6361215385849140669 3349296655972582964 16081464379027918484 7445001505922005987 10275742996267583808 3975418601484183414 16109753714520399036 12621435401276421795 5895122792570373526 14586455423088245343 3442194864091441372 7333315136272248874 3916327466401236613 4097339240875707431 12966883895332132144 7096551637284665499 4921538134902862632 713022856883246923 17419694621293316279 13834157821377746947 3683702816723970246 4270926613517158913 17685342776259006370 2260190285564332753 1819026803868524989 441334024218293472 15953145045331086034 507307501228375446 14547708134738083665 15769949578918795300 3770515265066669504 8706926324707139174 264
+next_genome_id: 10000
+next_species_id: 187
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 26
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 9, 20], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [9, 6, 21], [10, 7, 23], [11, 7, 25]]
-  splits: [[0, 6, 9], [2, 7, 10], [4, 7, 11]]
+  next_node: 15
+  next_innovation: 32
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 9, 20], [0, 13, 28], [0, 14, 30], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 12, 26], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [9, 6, 21], [10, 7, 23], [11, 7, 25], [12, 7, 27], [13, 7, 29], [14, 8, 31]]
+  splits: [[0, 6, 9], [0, 7, 13], [0, 8, 14], [2, 7, 10], [3, 7, 12], [4, 7, 11]]
 genomes:
-  - id: 2700
+  - id: 9900
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9901
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.134207006958225, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.040537865497722, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5057006296195219, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.922792421063067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1682204348167258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2829377738855092, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3964859623681836, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8083085160942779, enabled: true}
+  - id: 9902
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.623188222823915, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7969754084696625, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.8110821636763257, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6940722974169975, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0686760734261325, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2143120189466206, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7400848548367558, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.19174146621418325, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9903
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2436449536584513, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.8110821636763257, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.44922338690911134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7818847877500623, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2143120189466206, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6091984954351826, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.529940118820083, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3501109582420767, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9904
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6120496906071939, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6669812074386807, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5723944458422867, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.44922338690911134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.5724876301308206, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2143120189466206, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7753021882094826, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9905
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5623636028302301, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8254124403353712, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.406566916867698, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.893521995302817, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.0570783191079709, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.618099349569184, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3691227454538941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9906
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8259445753448806, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.006135528130342072, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1549947042780742, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3261216614302431, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.1188298961704417, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.5398986241385062, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8711727876794135, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6669812074386807, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.8110821636763257, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.0207284194293178, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.854403858803587, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2143120189466206, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8483503222732633, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0747478369690828, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3962174238363447, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8254124403353712, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2161874848323913, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.44610820317525035, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7818847877500623, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5440380293727367, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.634091201072248, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.3611024654444699, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2951913618860875, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.865052207496685, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.47071585946078015, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.020048710604973, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8254124403353712, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.161669078915301, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0689023209332027, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.6978851287973997, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2847961359975797, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.13605696856560268, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5243080364365397, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.509109499203666, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 9910
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.084536566256682, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8155232982321734, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5559803669251717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4481925144737007, enabled: true}
+  - id: 9911
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2365372151703573, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3256194185681056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.008976073674134, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.105574477439671, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9877110059279544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1250193288332319, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2701
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2928249597108489, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 9912
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.656782504260676, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2409890396154415, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.44230461774027, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.75422551542112, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.29682830983718744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.038275365975389594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9819436778047153, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7595881015500803, enabled: true}
+  - id: 9913
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.106254072679309, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.07709760497064777, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.09214515612294472, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2458818871114166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.038275365975389594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22544292428666135, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 9914
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.656782504260676, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.366218013931534, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2598328199537195, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4912194675417558, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.3496935816853335, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1752155149775723, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1863466315044961, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1729620507310305, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.106254072679309, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2458818871114166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6314538137462569, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.119346274168635, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9790796740434679, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.8311516614439016, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9112478482009463, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.6371447381619624, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.2530655458985893, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9916
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4298977176210803, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.640719965444963, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8056890785779613, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.439043581049463, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.31664242436404666, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6736455063429247, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3160567264564715, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.961601727480794, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6587310983149852, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.426193523224774, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.106254072679309, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8999512601587496, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.1195718028823984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0398566780156255, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2458818871114166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6010713949587263, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1533618477091754, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1297933485348976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.736467601575381, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.038275365975389594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.07087642085725, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3009646384672404, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.1544311917846657, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0040445220979277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1533618477091754, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.646469124643871, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1297933485348976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3449285080493283, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.041875168533534, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.656782504260676, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3403310539841073, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0287790425707808, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.215599217402019, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7939660299381894, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.411813822495007, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.01892799769201016, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6600785602421586, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 9921
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.106254072679309, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.29871023030734, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5679070781727229, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2108654675157844, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9715758812448465, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7715935130398683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.31664242436404666, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9581740032067272, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5012926890746635, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7493628970226893, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.6134600523418654, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.903206110601856, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.656782504260676, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.8450754924822388, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.165173871366399, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7938071533061177, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.720180480366901, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5756520954623431, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.3407613648225807, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14344340818267332, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0025704853672406, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.014150218546389814, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.14827504769633712, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1297933485348976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3449285080493283, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.640719965444963, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8225843906923997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2428807104253377, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2123585486581596, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8129512201808413, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2493705793138776, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.18544818897856064, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.930682924335834, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.27209197570887644, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9697131109907703, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.640719965444963, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4419797596550974, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0122434488147825, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5299967501206364, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8012770524068098, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5030589533180666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4994247044361662, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2458818871114166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.31664242436404666, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5413731423547261, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.11236360403752972, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.23784823618422335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.241109849057279, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5679070781727229, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.651572109632286, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2123585486581596, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7338539580437211, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.24537989364587892, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.47820641660990093, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.51656273970839, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7493628970226893, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.1999204535947907, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5050850077354223, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08449310116921149, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4661796268457756, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.345313680949431, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2474261956473391, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.848879490762506, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 9928
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9190838512289581, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5085904682499132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3873877747753598, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1533618477091754, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.6331315023267, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1297933485348976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5768732819593057, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3424045904432089, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.927287328423895, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1533618477091754, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3258737053005268, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8712037447169434, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5598278424492544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4097742668505057, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9228997983581109, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5630455175562408, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.463423963238968, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9599258691143974, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9660326687223648, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1412322714823928, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2702
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.520783597505053, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5894892761731825, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4109415243837542, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2928249597108489, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.537763537587417, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.8047809749644026, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4536807154809006, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.530500636830649, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 9931
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1058748122799296, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.495696601851459, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4994247044361662, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2030469777813453, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.31664242436404666, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2451162414488346, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3449285080493283, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.25490515669538, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.1432521016587016, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.57854336160808, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.440098537384321, enabled: true}
+  - id: 9932
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.8174246053141196, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.157460307346968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2458818871114166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3743855831409446, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.038275365975389594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5802699581132187, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8801153588857364, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2778145259659568, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7257369029428917, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28253884559331666, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7235986903137221, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4378106222871594, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.13656989468742076, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0460525562536844, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8877667436947423, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.504023375643821, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3847544439756854, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.1559294251454115, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.07811347271952679, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.566053250585447, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.3474698490367207, enabled: true}
-  - id: 2703
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8637968883532412, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.021748088088474116, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.2741039169355144, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.26354766170182153, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.908662609196258, enabled: true}
-  - id: 2704
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5167766683548, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3342926167492022, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0245841223521848, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.445974436653223, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5265542988573195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5231582988185555, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8596488301564182, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.805146840372763, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.07811347271952679, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.908662609196258, enabled: true}
-  - id: 2705
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7359168981576372, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9142016235300012, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1230885551768974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.12587440321333687, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8902447919002554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0097079640064228, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.175243756193563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.44778033578319654, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1188502690478823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2706
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3665979751559694, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.123553311981757, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4933381409955344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8159318130978512, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28253884559331666, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9922158539263028, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9789222086868195, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5806516205252715, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4594625667389622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.33044732092501516, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1487609159860009, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.36320241941620546, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.07811347271952679, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.3474698490367207, enabled: true}
-  - id: 2707
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6121532577968711, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.15838658542409761, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.784715155561294, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.163778697795385, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5313318746640752, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21026761455908005, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1555372403125856, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0153550347933604, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6803305961041293, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.805146840372763, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.107412888781686, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9696044539610975, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.68795864639607, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2708
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4531180210839332, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9539999164989403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.660499006394668, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35287008325234076, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.12510336158885438, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3817355395691705, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.521264510943604, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3426230010037328, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2260860241992808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.5768454774734586, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7107254150882336, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.07730358612539112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.908662609196258, enabled: true}
-  - id: 2709
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.613094278757376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.932928322174857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5630455175562408, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3330016009752137, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18000671399294743, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5307281878495104, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.08314264314494284, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8228325015405961, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4352246871862766, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8488957299910899, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2710
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.1149451590007664, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9539999164989403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7370783380942669, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.660499006394668, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2371596600302075, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7642543425614066, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.052556305581904696, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1555372403125856, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5397364094598682, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5735535895599961, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1855231545273677, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5380546532355966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9297908462487194, enabled: true}
-  - id: 2711
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4531180210839332, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6134792823101458, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.9017893700554995, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4933381409955344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5168873410358301, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4378106222871594, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5231582988185555, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7890272640174916, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.33044732092501516, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2026773464753785, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.23358922381615121, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1455138321915377, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1207243358022998, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.7096780802510527, enabled: true}
-  - id: 2712
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8167865007452009, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1656745137338176, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19692132773582535, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7949507588738484, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2533224838249135, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.015358979566152897, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.948063888534176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5781839510614315, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6805176906231004, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.400558328237563, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.940347014233841, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.22011896004896414, enabled: true}
-  - id: 2713
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3665979751559694, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.7469169257426254, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6961764294487168, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.105574477439671, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.09243773828852803, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7807104415884383, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9877110059279544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7772842197311526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.07399442114926069, enabled: true}
-  - id: 2714
+      - {innovation: 0, source: 0, target: 5, weight: 0.3819703715263658, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.656782504260676, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.241109849057279, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5285157183292816, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 4.180421920196403, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5383567854551754, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.1750024542502087, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.7555602944505915, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2688570522468936, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.20477223535538, enabled: true}
+  - id: 9934
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0816948446541995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4012899116133448, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3287474019710691, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7912054450494415, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2402536275033637, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5873347570171075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09817602531455005, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.028865974917176684, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0281343106014613, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.298537485785265, enabled: true}
-  - id: 2715
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2477140905100084, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7149554448809173, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.016223816620301507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3201579762305202, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2402536275033637, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5873347570171075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7134558243147692, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2825197656151526, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5380546532355966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7746997184228313, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 4.321658685282704, enabled: true}
-  - id: 2716
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.46575196993510937, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3665979751559694, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.188618232086302, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.12642482853415282, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28253884559331666, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4378106222871594, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44719043202855935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4594625667389622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.11175001004305252, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.1605527006229852, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.0552394902557542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.23358922381615121, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.24785571575884346, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.3474698490367207, enabled: true}
-  - id: 2717
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.6337836676739634, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0741650145795836, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5701670426291205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5630455175562408, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.49521309920404566, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.38385148690004545, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.919312818212698, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9599258691143974, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.45393282245176625, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.338828281251367, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1250193288332319, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2718
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0925284581482753, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8002626142953582, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5381442996349386, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1712608297319242, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8428808564616084, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.18641697828877557, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.13290628909828428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2908858331422341, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0367187738463324, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0941586018175857, enabled: true}
-  - id: 2719
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8801153588857364, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1193250640862673, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.27920740357377066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3479491124037026, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9875095767419384, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21026761455908005, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5241310959662158, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.13656989468742076, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.5037715270277296, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0288020115085266, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.504023375643821, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.39047310493395304, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.16796642456974742, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9102522774912738, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.566053250585447, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.791648323852573, enabled: true}
-  - id: 2720
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0671743440730492, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8355414365057303, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6258321111267909, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28253884559331666, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1545410083108165, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.10555493686945977, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4594625667389622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.33044732092501516, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.579158657164869, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6826680801592571, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.07811347271952679, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.045199896247713, enabled: true}
-  - id: 2721
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4531180210839332, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9539999164989403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1333476614500135, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5829980871312395, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9037734744165988, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6760838031665388, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1555372403125856, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4939017371141474, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.805146840372763, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.29765450070220156, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.26776000320258253, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2722
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6525623869222177, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0645389538899894, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.9721562494068579, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9613847899132149, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08226744317498813, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.09630444050181325, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5521703103981721, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6647827296038482, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7586027411117834, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5940130738699273, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7459706398121742, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5421428603452667, enabled: true}
-  - id: 2723
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.36902855307743043, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5701670426291205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.8974439349630674, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5630455175562408, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4763411044718043, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8007947992596782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6903919502240919, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.21890308506309075, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2724
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9539999164989403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6134792823101458, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6819528312804226, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.07266841273813152, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5031358366148888, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1555372403125856, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5484054206219258, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4258830193613634, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.691292226200994, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2725
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4326487823424854, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.04711319658671048, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3845194993958834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.6809483011739177, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4605861053545195, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4338970546257868, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.5356751754903877, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.31402988541550186, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7586027411117834, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.23732216130630712, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9620008375496968, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2319521864069913, enabled: true}
-  - id: 2726
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6525623869222177, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2365372151703573, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.5433118511238546, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1232991340892204, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.22334747760399343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.105574477439671, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.31402988541550186, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.32096508135785573, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4105274439107943, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2727
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0645389538899894, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.6809483011739177, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38187705621727897, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19692132773582535, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18000671399294743, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.593365803105668, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.15282910920643786, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2395181379937652, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.31402988541550186, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.501095189001648, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2042376806695321, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.04860469481408791, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3240489118536223, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2858343106846157, enabled: true}
-  - id: 2728
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.006259606970221987, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9293504758527639, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.15838658542409761, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2778145259659568, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.3177441915646115, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6128110114755574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5241310959662158, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1634054038120483, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6745315832931311, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8583841083494282, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.255375646009391, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.107412888781686, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6121469276834102, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.521153827904619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2729
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6866380820861044, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4739233706077485, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19692132773582535, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.056192868557784714, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.425153105916878, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.948063888534176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9102904170168187, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.013088049853559443, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2730
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8801153588857364, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8253948725474727, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4865002316606451, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.045743244306756914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.163778697795385, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.05152399466776314, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21026761455908005, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7235986903137221, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0460525562536844, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0880990862436768, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8047172899049044, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2318535112903661, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.805146840372763, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5230191856598772, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5380546532355966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.566053250585447, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9390879891791326, enabled: true}
-  - id: 2731
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.2013552638065932, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9539999164989403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6134792823101458, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.667534444002712, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8707673432764507, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2323527759772213, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0101269283250445, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2318535112903661, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.805146840372763, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5380546532355966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.30015489645439486, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.282222067389105, enabled: true}
-  - id: 2732
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7249929048972391, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6843325817642754, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0652387029856758, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0645389538899894, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2920422460995912, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9500274797435166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8605761635940388, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.12290957435398897, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2395181379937652, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.31402988541550186, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.504023375643821, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.535574864973994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4288375682877242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.566053250585447, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.791648323852573, enabled: true}
-  - id: 2733
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6284150129671249, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3048502068944814, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4725049400830446, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9138795740523473, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.23139025415633613, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.12587440321333687, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18659399015549386, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2402536275033637, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.0633375786314685, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.02736192505588876, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7746997184228313, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2734
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6668609055169513, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0816948446541995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1110101459743904, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.008976073674134, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2164617809804805, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.5547288229018075, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5441107832962805, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.14892471948161723, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1250193288332319, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.1443731999248135, enabled: true}
-  - id: 2735
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4168896765077106, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.907297009561821, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.617230943279609, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3962665989993137, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.641319231563033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9875095767419384, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.24440943364401646, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8572170616769472, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6106722155796671, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.025648851003189276, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.565801379043653, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9102522774912738, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.22232600434870986, enabled: true}
-  - id: 2736
+      - {innovation: 0, source: 0, target: 5, weight: -0.08624125805466544, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4578340325543966, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2928249597108489, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8616596166382273, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4616020097410416, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4465857392191115, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.39892844642649566, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 9935
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7886299421278407, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38427853629857334, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6134792823101458, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9904963354486941, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9669630616403907, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5582329211251686, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1555372403125856, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.16662174568951515, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.032008044478226, enabled: true}
-  - id: 2737
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9990049744988982, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.12408579292117383, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7897168880184215, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0383359519969932, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.110291696488174, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13074625749874405, enabled: true}
-  - id: 2738
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4199856407690603, enabled: true}
-  - id: 2739
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2740
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.449499922334169, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.05882728799022788, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.992255202311899, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.12283967283583672, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.596816628809173, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3157851329963737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2235527064409408, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2741
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.432983342237902, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7104684273982825, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6140871858991712, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2742
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2742568399072414, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4220956610056218, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.392889502388942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.270050846538609, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.56423266863893, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.895725750119575, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0570242352049306, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.28551557411318035, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1331433488785165, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4015936665424087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 2743
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7058308956049255, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12791680798179733, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4965798826249639, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7022964871197148, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2527114048025012, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9521882261731467, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4083477897194485, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.8236037310070243, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2744
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.6807579811021762, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6958318460528443, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8570431682211128, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.844818116534145, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4965181121585637, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.28551557411318035, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9690109744716737, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1331433488785165, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5437351867182181, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.38273899516277665, enabled: true}
-  - id: 2745
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9983691339638512, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5277924704106725, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.184451642230998, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.59032052646975, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6478006476754132, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5076380462866292, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3716862808194611, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6385610398149723, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.2929075593681576, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.441899030379169, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7148755374414617, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.273743999102178, enabled: true}
-  - id: 2746
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.392889502388942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.23737018615447047, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8570431682211128, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5353947208248984, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.49271614229529326, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0570242352049306, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.28551557411318035, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1331433488785165, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4015936665424087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8128779518398112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 2747
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5966704791844046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.184451642230998, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1090665731551776, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6243023590824541, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9521882261731467, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46526979993639905, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.019885931768299, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.273743999102178, enabled: true}
-  - id: 2748
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7620032125596121, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2749
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0550518454147966, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16070907571041781, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1204041976755827, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4153500672608088, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.34700402520103196, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.12105201053561167, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6395419857728597, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9150917236088296, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4199856407690603, enabled: true}
-  - id: 2750
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.5137345047515156, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1533618477091754, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.24771389100152708, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3449285080493283, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7273342736441781, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.4366650725024246, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9936
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8227704528670325, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.693663360736773, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8570431682211128, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.895725750119575, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.12578863437107393, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12824504840166803, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4015936665424087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8071491267576096, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 2751
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7058308956049255, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.67969918356711, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.270050846538609, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.30034833362988467, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8570431682211128, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.895725750119575, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3716862808194611, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.28551557411318035, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1331433488785165, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3085835905436014, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10413940950451561, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 2752
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4193902496337323, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4698613133850045, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6267888380498574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.12770819331157468, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5178828555317854, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9085160509539669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7802949102972536, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4193100700712553, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4199856407690603, enabled: true}
-  - id: 2753
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7058308956049255, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.518072902068184, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.26430836323410256, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.184451642230998, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5512827502397954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2045985678222983, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9521882261731467, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3716862808194611, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8741758387191241, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5563034562021715, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.231395066381486, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.271282034682166, enabled: true}
-  - id: 2754
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2755
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.14659071513880106, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.24220085233267952, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.023125011115776486, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5542232788814652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2197457603720334, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0408964434983203, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2745019278530102, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0177626291831618, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6842433985208105, enabled: true}
-  - id: 2756
+      - {innovation: 0, source: 0, target: 5, weight: 0.9317807388817904, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0646726146947882, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.5190208286600362, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.156753682499047, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4475093353781092, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3449285080493283, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30272766668611906, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9937
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.042615563872906895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.688115677947306, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.62966455430236, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21078021526450463, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.17086760062886, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1071582992142806, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3550738539641314, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9416913751930533, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.688115677947306, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7609219412825642, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.591877690361474, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0831331086014855, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.72548310424353, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21078021526450463, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.038275365975389594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.17086760062886, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8313232154952739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.44704891957479526, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23366686829600625, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0016275878424703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.461718613885607, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.0842363484097291, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.4750252854440618, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.01753890792941526, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.36630714256348357, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.62966455430236, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21306163835600753, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7761124452132193, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.17086760062886, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3403356016789983, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.781248684358972, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.4080043317785997, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3899037099543063, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6299191480170063, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2607188472299178, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.37084656664042104, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.7284161208780633, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.340004390886132, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3444383871971042, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.116947936229309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.248615546656989, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6194264014351116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3023262639259627, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.042615563872906895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.343432965343433, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5235599071543384, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8650542784426601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0603833728252674, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.187441591270755, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21078021526450463, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.791536557954132, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.625050822289926, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.91201127397225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8313232154952739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1106547439751453, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6299191480170063, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5888059615038053, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9169521243816721, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.195421747717683, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.79999987540994, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.45877995120469, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3668808014484717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3432629650967478, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.176492902879501, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36767370282854117, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7609219412825642, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.003735433217146, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.687679756185995, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0781956469522798, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.640067499752448, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.023125011115776486, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8606301337350004, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2527114048025012, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9521882261731467, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.895725750119575, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3716862808194611, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0570242352049306, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8917302123678428, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2781229505907361, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.231395066381486, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6394927007249849, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.273743999102178, enabled: true}
-  - id: 2757
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.405363847407495, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5264254730064084, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1106547439751453, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.688115677947306, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8737268409876622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.7284161208780633, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21078021526450463, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.45877995120469, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.248615546656989, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.151204635109837, enabled: true}
+  - id: 9946
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5981573904427093, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.36721734766889214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6715845455263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1106547439751453, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6400066678979517, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3529649481873351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5888059615038053, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8979363315951114, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8166741757947429, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.6354262204720995, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3444383871971042, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.116947936229309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9133291477179037, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.380781360453326, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.10304848056137228, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2389426946973865, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2207475871328393, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9045014252422228, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9917935635427617, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6299191480170063, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.29142738061888157, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.7284161208780633, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.2104092152288874, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3444383871971042, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5345248178630624, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0781956469522798, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.0775884170700436, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2207475871328393, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.176492902879501, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4895235188623386, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4248340411405086, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7963358393253075, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0603833728252674, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.932262929991758, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.003735433217146, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.06906746731625835, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.038275365975389594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0781956469522798, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8274798035125366, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1106547439751453, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.44704891957479526, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.12622130211981852, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4201105090738855, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.276205892954575, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.28148332550447197, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.1439836844241835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20785453811051635, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.010790126962551, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8130977168173223, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1216118251460667, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.1495400242777816, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1969680301417713, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0074525862868993, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6126680511147624, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2352705156457797, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sine}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7058308956049255, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8915292824003241, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.184451642230998, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2527114048025012, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9521882261731467, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3716862808194611, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.162223752930262, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.231395066381486, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.22059513196546943, enabled: true}
-  - id: 2758
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6342314527020517, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1221399299338018, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.392889502388942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.270050846538609, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12308192180329361, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4015936665424087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6961461902297761, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 2759
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5255744748689799, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.19142286766769784, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.392889502388942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5894450717975208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.831047400553306, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8570431682211128, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.548447704114845, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2543030007653575, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.28551557411318035, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3614522206478266, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1331433488785165, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4015936665424087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.23493998288869256, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 2760
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6641543120653397, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8959563110515147, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.734347498338044, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.5918530997275107, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.32354444038249686, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.846645681004886, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.333601582058807, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2427640730275031, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.20670724629595807, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.5024927060368083, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.103550871500597, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.921578484772193, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.3692434377806242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3946659975983127, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2761
+      - {innovation: 0, source: 0, target: 5, weight: 0.17587237760258945, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3431190664691305, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4105995674456215, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5095916733218397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.01956579705209005, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7001806831361528, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.11792504990658, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.14173387965059836, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2256822089161212, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0754341395189697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20019971655060056, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.752922746370452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07580305420152916, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.43961268620940075, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9637826137524057, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2560733708465266, enabled: true}
+  - id: 9953
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4365213734049156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.29250680271088325, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4003663317245449, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.770535059059596, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0273211822498194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.739847451105833, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.971822872568151, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.042750582161512, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1350591210728715, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.503977826120233, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2417883843984485, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.062910829764255, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5953277234075355, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.17760172163199855, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.962055917804765, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6980011138427649, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8639963572341041, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.184251658244168, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2762
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.9376146400512981, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.033077268707758845, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.196030916345315, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.0401420698626094, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1503054969238621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.339522956226536, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3286034001886974, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5462241993317276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2763
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7022712390269892, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6716555588206556, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2641317517361985, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.148757736161164, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.43700872087371045, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2764
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.246551333180378, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3601911564763263, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38554591684477957, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.7009530158872543, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.29226833736851654, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2765
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9836289374682059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.08013684777454257, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.9939960209029, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43770686474393894, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5966392685411471, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.4140535391570297, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6012148714144606, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6030696183156659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1475346132475417, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1014654410151157, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.569202739322047, enabled: true}
-  - id: 2766
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.12556653788842936, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4003663317245449, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0273211822498194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.01956579705209005, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7085421310916669, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.9184676515793675, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07770686191677995, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8507786257705146, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.153552091373119, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2926085146046309, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.062910829764255, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.12683410860816768, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3537160069149503, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.962055917804765, enabled: true}
+  - id: 9956
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7786611238423217, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.552996242325918, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.03771732444202924, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.779310549537299, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.16835632273565693, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.6555894246900564, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.796529155123814, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5334581768472149, enabled: true}
-  - id: 2767
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.43210606955771, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1597222078078997, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.626941792406328, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7580766518869853, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.01956579705209005, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.42773379857065863, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.403872117397344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.34812707831419926, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.4384856169914695, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.29247231895575465, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0754341395189697, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.0790204558213945, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.058078189002412, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.921570425015579, enabled: true}
+  - id: 9957
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.8610011748167667, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4665975409360272, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3646494758070156, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.30983883603467866, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.28932779318648866, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8158358444733554, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6716653200221399, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5149051946942532, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2768
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2750254906416085, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8836630906638305, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9423474819813699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9086541221783813, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24014953224427066, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2769
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.30255370570595447, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9617344604486838, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.127754509760074, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.40371615423146634, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.9915420992818746, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43770686474393894, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8204248961131894, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2770
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20330721816315128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.46637169823276436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2100738078240085, enabled: true}
-  - id: 2771
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2004138995688196, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.1480746274933935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43770686474393894, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.16272317794968616, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 2.0990533499332886, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9885817620389108, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2772
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3716703689733407, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.471117112302934, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43770686474393894, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.615857570115153, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39225603828000555, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6338777237035816, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7371248126949308, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2773
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5822060679543122, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.06837347926993509, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.0063325796794116, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 2.0306276528288856, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8181386043457871, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2774
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.916290597769218, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0504498926371773, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1283612339248794, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5573576130327569, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.7482564032714754, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 9958
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.557426416025041, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.3928407057169947, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7074430606240223, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.726148567152635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15543616220774692, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.286573167979267, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.511262004877028, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2211521508906213, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.53018831356102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.818486629721511, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8372379626246111, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2387890921284319, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.8697603676575834, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.592862728676907, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8278485316411652, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15543616220774692, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.22395007699832667, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6056485664310864, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1963305842814385, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2918645163188575, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5055283276481725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.808975502102025, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5511736743965885, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.897904983563713, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7424652051296876, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.1274868544817966, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.758488867341861, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3668808014484717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.260986237016309, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.46355398778576307, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28255758459067504, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0783851390954218, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5798029955901665, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2775
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7462866275454033, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.08195348673537779, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5044315343728174, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5458568173567551, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9292998423497891, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.3177978330451205, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.020283626200189142, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.426405984813176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8504988288773921, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.392456661787144, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2776
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9165353952205385, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.32244846354452406, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5460715970824617, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.325982101130101, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.505283898102311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.8139549845319425, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6062417161041153, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2777
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6158755248849395, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2996068314236522, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.3227640455296847, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04215283709501855, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9366387008754478, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1678100430710843, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.6818511742629902, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.747744534144147, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2778
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0527775246839928, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8375579662551014, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5338597999457235, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2109908553322133, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43770686474393894, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.48038618122868737, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0506927741432748, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9596666151291675, enabled: true}
-  - id: 2779
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: gaussian}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8236987308914648, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8280639005869188, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2699599147064604, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9615539691817745, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.934113705676662, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.3036029527592565, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1628880682574516, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4178722472969003, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6121511914194229, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2780
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0844395807948481, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9118466186607423, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3622480042565839, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2781
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.089184535752347, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0803367722400146, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4989907114290505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18060126391514442, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6596221081921781, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7798576583349404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6177849220843001, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7046227270693315, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9529924256445136, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.02143136067144, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2782
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.010606624104455564, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.333312111562397, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2979896171553986, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1840931544269095, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6069517988943909, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2783
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0918950755900734, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2524076656891634, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6909900328051408, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2784
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9841453496327548, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1335610826305222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.08844411593838564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.05624609574245834, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2785
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.0661360784204979, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15543616220774692, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.07212990131696684, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6056485664310864, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3904100872427974, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5854636655328583, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.035805628392439, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.29950551986240415, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.613004704763773, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3531451964818846, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 9964
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0505723570305805, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.459648603214532, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.004186094733321599, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3343016364012982, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7111313215434355, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.4931242151977959, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7671745829571773, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2786
+      - {innovation: 0, source: 0, target: 5, weight: 1.9316992498729604, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15543616220774692, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.07212990131696684, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6056485664310864, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1963305842814385, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5888059615038053, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.40827462331302944, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.415288815606041, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3854840952282743, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.23101485259253, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7424652051296876, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3668808014484717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 9965
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.452479878799224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8678537954278367, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3386006998971571, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2629554388076265, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.40399279339537975, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7409616031088784, enabled: true}
-  - id: 2787
+      - {innovation: 0, source: 0, target: 5, weight: 1.726148567152635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15543616220774692, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.07212990131696684, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6056485664310864, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.37758709741335117, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.53018831356102, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.33764783957339883, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.70075675705844, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.0456771174576582, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.6940538913939003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.22245550700694092, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.719203783474891, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.9531824096685955, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.461627580558003, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.6441243585484893, enabled: true}
+  - id: 9967
     inputs: 5
     outputs: 4
     nodes:
@@ -3026,201 +2346,1085 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7354107765060502, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.1401819147421802, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.120895143557584, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2815740723713014, enabled: true}
-  - id: 2788
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.747407240201369, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0136319229746098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5815826225028886, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 9968
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.4656467884471107, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.403598427629114, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.0275208300157335, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5527213825252946, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.505557721326803, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.5005463706633835, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.642995535648221, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2387174329642756, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1624233487232234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1310088690348237, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.02625801597691113, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5122857740057312, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0701453130683147, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8936740379013777, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.10422897265372688, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6533825322569824, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2789
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3044433904928106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6803290502232544, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4562380908872974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.56767798473855, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.31392205233289316, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9970
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8688743390409561, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.655448407216746, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.520683454789497, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.0063125678055787095, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7595054835144366, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1622616849882703, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1903720096939645, enabled: true}
-  - id: 2790
+      - {innovation: 0, source: 0, target: 5, weight: 0.4044959376048759, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.03157598877131962, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.41357864428336816, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.47689897597640574, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.293225913482778, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.09299795846901149, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.040860016917541, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.006486914165402, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.33447367928431726, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.139223106053871, enabled: true}
+  - id: 9971
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6752330757075133, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.18722128901291724, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.03459938294413255, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7161266331226213, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7632672479818986, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5578721560014555, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4853625436383565, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0838987537844567, enabled: true}
-  - id: 2791
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3685343732083703, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16823372428301855, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48254983041600086, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3259711260327077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2792
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8372817834743893, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0820669573176187, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8139010351614189, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.142664523874108, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2401785814300339, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2793
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.8126677050744764, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0155974113410484, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.2050899173413283, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0260502011597947, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.489520453526001, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.31492160798512925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1093157289881814, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.38375671733609, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8763223668438235, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.924168677986761, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5238090041457835, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.2129627534970195, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.393535956436542, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9441582712366837, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6670605690464173, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9010140608344857, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.48066144280415113, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0829549650163002, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6332432515461687, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9081193925869147, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.483356580651363, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4046095358929607, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.197522625984356, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3895229315343447, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.517217388745106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.17926034849756073, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3687324463083106, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.488316783477583, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4943685284684456, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.8466280758280753, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3509630603652998, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.07111585692183198, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8323931973571397, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.561108774373377, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.911585145604074, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2345550346234457, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.360962399096151, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.17723909920768358, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.0987014734017988, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3607760310974477, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.7802997704034276, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5175490511026731, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.1576682163405435, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.32579200724574553, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.3507291819007394, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6498693931613797, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.02177675942176438, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.752325010720713, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13951810241907742, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.77920890785747, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.131985144723363, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37366537152494905, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.435559463418371, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9981
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.06203003535447171, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7598105856742607, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4471920703154357, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.131986446307362, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1649848895482817, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.24097170536134338, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.6014402158848715, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.56642026463833, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.43796487859816025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3122607595729866, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8944646404610082, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5507494193608091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.43378396072356085, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.104863085843236, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.35061109669485413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.644556278603171, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.6987775707554618, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2983741426166282, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.039187821627202, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3763486843890952, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1926253332745043, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2205019350500701, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8436607198570762, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4979663960812184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8966310847797088, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8702315884969162, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.0224779571951137, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.6270954158618522, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9418981560532955, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6445400586544892, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5694778004914626, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.840260681386942, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6401210547153604, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6698952427595842, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7797129191137115, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0433511735785244, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.390466941402205, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.1225275274334106, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.548741966066963, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.13079066813354, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.393443957008321, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.15866309425092218, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.0968727694614673, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2686423063339016, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.763434851984478, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3403573250327101, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.003283823036576, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1027191685139135, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6165263513362427, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1079223095402297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3180439894043723, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.16694081396840926, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5446124520492774, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.961252814707498, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7730700680182683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4951796271593414, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.639641338217737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3241538445695673, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.27027410372571026, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.5790495354465712, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.484505248703263, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.48330852528279017, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.023061939956813715, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.921664762645822, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.0808310520506486, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.484163219768194, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5290068810498174, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7427713862954768, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7465103151119935, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8002419966425793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.151843045028244, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6254915739872154, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8731595054821247, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9197695956999559, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.680357584941986, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.11117723686682165, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.22870106431011322, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3170241022752056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8894525290745996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8096722860926494, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0367004158411863, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9785681441905206, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.5520612128801186, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.1180729549869563, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3724791499834156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.0992647209062818, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2594778680472982, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.465494712699828, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7637558650439908, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3600005974466434, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1662048939131533, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.621646856403996, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.24495660622011872, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.102245671715706, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9587138078075681, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6727926346945653, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.166418037930056, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5513640738733792, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6692284754997018, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.03814878271542943, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.021920445759922, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9731476528627886, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6188317489308464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.4213239209445137, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24978083717064592, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.24938880867502466, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 9999
     inputs: 5
     outputs: 4
     nodes:
@@ -3230,555 +3434,311 @@ genomes:
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.199079417720376, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7346599038518595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8846607028046696, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7734295330747694, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.004308643479557, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2471692913243493, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2794
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5009489787408263, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.4191767692715804, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.4358985848666237, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.12927765750895037, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.142664523874108, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9393757159447336, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9443034912566008, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2795
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5293036039091035, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5931624392167674, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2986913720854962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2796
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1542986287161723, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4801354620479656, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9570806152498649, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.142664523874108, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13368455592843073, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.7182161302438699, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9429867470933422, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2797
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2662495261994359, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1593091371617534, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.8039291249493314, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1099308406394135, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8536148370636841, enabled: true}
-  - id: 2798
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4073921217828915, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2168497601505196, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.142664523874108, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0958607422633304, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3198755787681233, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2799
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7653201841594837, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0355436298721357, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.392952481071977, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.142664523874108, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6342360389909255, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6973509580640578, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5500856221533248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9603869126610123, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9074799240126183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.4000071592184, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2756847434945551, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9769777558864512, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4405705963372957, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.13945187547051807, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5856538885992333, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.7007372463854713, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
 species:
-  - id: 0
-    best_fitness: 10
-    last_improved: 8
-    created: 0
-    members: [2700, 2701, 2702, 2703, 2704, 2705, 2707, 2708, 2709, 2712, 2714, 2715, 2716, 2717, 2718, 2719, 2720, 2721, 2722, 2723, 2724, 2725, 2726, 2727, 2729, 2730, 2732, 2733, 2734, 2735, 2736, 2737, 2761, 2762, 2763, 2764, 2767, 2768, 2771, 2774, 2776, 2780, 2781, 2782, 2783, 2784, 2785, 2786, 2787, 2790, 2791]
-    representative:
-      id: 2672
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.42204499890470437, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.08355357874909064, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.5439942932829813, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.7436437760139015, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 25
-    best_fitness: 10
-    last_improved: 17
-    created: 13
-    members: [2738, 2739, 2741, 2742, 2743, 2744, 2745, 2746, 2747, 2749, 2751, 2755, 2756, 2757, 2759]
-    representative:
-      id: 2633
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: gaussian}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.1469954485254719, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.492942581824287, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.594448337362212, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.023125011115776486, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.44739222542256996, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.11973093341388807, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.41933451707711766, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.9763048884165957, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.0681705864647237, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.9699235246113876, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -1.0570242352049306, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.1152433508007158, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -2.5676418560247742, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.5906441325689964, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.036455488659505986, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.18601100818784377, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.0421405550799079, enabled: true}
-  - id: 45
-    best_fitness: 10
-    last_improved: 25
-    created: 25
-    members: [2710, 2728, 2731, 2765, 2766, 2769, 2770, 2772, 2773, 2775, 2777, 2778, 2779, 2789]
-    representative:
-      id: 2685
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.20424837140050153, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.22547180728261274, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.43770686474393894, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.39411952725744387, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.474022571063812, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.8082817832793232, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
   - id: 46
-    best_fitness: 0.28803219253467927
-    last_improved: 26
+    best_fitness: 10
+    last_improved: 36
     created: 25
-    members: [2788, 2792, 2793, 2794, 2795, 2796, 2797, 2798, 2799]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910]
     representative:
-      id: 2620
+      id: 9809
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: identity}
         - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.3531998258498281, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.2449587681141312, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.5530920871094418, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.6501755976343249, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 2.1382038832267396, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 167
+    best_fitness: 10
+    last_improved: 92
+    created: 90
+    members: [9912, 9913, 9914, 9915, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9925, 9927, 9928, 9929, 9931, 9932, 9933, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9942, 9943, 9944, 9945, 9947, 9948, 9949, 9957]
+    representative:
+      id: 9860
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: cosine}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.106254072679309, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.2716506448590845, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.1974370440934508, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -3.226027101156123, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.5415223510095293, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.07252294803274309, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.4305641304462604, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 179
+    best_fitness: 8.543453026948509
+    last_improved: 98
+    created: 96
+    members: [9950, 9951, 9952, 9953, 9954, 9955, 9956, 9958]
+    representative:
+      id: 9870
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.1575780337558097, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.4003663317245449, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.6781382815273587, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.739847451105833, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.971822872568151, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.4825698397000868, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.1350591210728715, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.431101891642429, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.4808190964132812, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.8771119975784435, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.9711373984669812, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.962055917804765, enabled: true}
+  - id: 181
+    best_fitness: 4.969841978972315
+    last_improved: 98
+    created: 97
+    members: [9946, 9959, 9960, 9961, 9962, 9963, 9964, 9965, 9966, 9967, 9968]
+    representative:
+      id: 9896
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: cosine}
+        - {id: 2, kind: input, activation: cosine}
         - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.8911991902539276, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.4380690001089395, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.7446428802619375, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.466849869338631, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.16652957686548953, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5888059615038053, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.8554265376608491, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 2.12860790632614, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2594999977851715, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.620313263895921, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 2.3798045779741104, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.3668808014484717, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 183
+    best_fitness: 3.298004249665991
+    last_improved: 98
+    created: 98
+    members: [9911, 9924, 9930, 9934, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
+    representative:
+      id: 9830
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 185
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9916]
+    representative:
+      id: 9916
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.5113122284524834, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.142664523874108, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.5459100673056647, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 48
+        - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 186
     best_fitness: 0
-    last_improved: 26
-    created: 26
-    members: [2711]
+    last_improved: 99
+    created: 99
+    members: [9926]
     representative:
-      id: 2674
+      id: 9926
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: sine}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.4531180210839332, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.05624551278293893, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.6134792823101458, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.660499006394668, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.011743318061968155, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.6994633093764784, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.8890641820547216, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.4507832883021763, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.7287029772996698, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.8042166895252818, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.805146840372763, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.1255927846110914, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.100219987232437, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.8472906692597155, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.2887695650047117, enabled: true}
-  - id: 49
-    best_fitness: 0
-    last_improved: 27
-    created: 27
-    members: [2706]
-    representative:
-      id: 2706
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.3665979751559694, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 2.123553311981757, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.4933381409955344, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.8159318130978512, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.28253884559331666, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.9922158539263028, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.9789222086868195, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.5806516205252715, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.4594625667389622, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.33044732092501516, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.1487609159860009, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.36320241941620546, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.07811347271952679, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.3474698490367207, enabled: true}
-  - id: 50
-    best_fitness: 0
-    last_improved: 27
-    created: 27
-    members: [2713]
-    representative:
-      id: 2713
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.3665979751559694, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 2.7469169257426254, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.6961764294487168, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 2.105574477439671, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.09243773828852803, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.7807104415884383, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9877110059279544, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.7772842197311526, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.07399442114926069, enabled: true}
-  - id: 51
-    best_fitness: 0
-    last_improved: 27
-    created: 27
-    members: [2740, 2748, 2750, 2752, 2753, 2754, 2758, 2760]
-    representative:
-      id: 2740
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.449499922334169, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.05882728799022788, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.992255202311899, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -0.12283967283583672, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -2.596816628809173, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.3157851329963737, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.2235527064409408, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.23784823618422335, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -3.241109849057279, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.5679070781727229, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.651572109632286, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.2123585486581596, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7338539580437211, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.24537989364587892, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.47820641660990093, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.51656273970839, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.7493628970226893, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.1999204535947907, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
 champion:
   fitness: 10
   generation: 8
@@ -3845,4 +3805,76 @@ history:
   - [24, 10, 1.054187856516902, 2.268272549266102, 0, 2400, 3, 6, 20, 0]
   - [25, 10, 1.0607420708897137, 2.4898586898915362, 0, 2500, 5, 6, 20, 0]
   - [26, 10, 1.1952815719468228, 2.640538019489402, 0, 2600, 5, 6, 20, 0]
-# checksum fnv1a64 b110aa5fd57e6a9e
+  - [27, 10, 1.3338005056206519, 2.9629614577201613, 0, 2700, 8, 6, 20, 0]
+  - [28, 10, 1.141964519515445, 2.7158146815987187, 0, 2800, 8, 6, 20, 0]
+  - [29, 10, 1.60844947081184, 3.21497376377885, 0, 2900, 3, 6, 20, 0]
+  - [30, 10, 0.9725413279331275, 2.5566501586356116, 0, 3000, 7, 6, 20, 0]
+  - [31, 10, 1.2304750787033898, 2.912438247709561, 0, 3100, 5, 6, 20, 0]
+  - [32, 10, 1.2426413734131951, 2.6658354071082937, 0, 3200, 10, 6, 20, 0]
+  - [33, 10, 2.1409537414850197, 2.8677016803228317, 0, 3300, 5, 6, 20, 0]
+  - [34, 10, 2.0420296110910754, 3.3412983407685117, 0, 3400, 4, 6, 20, 0]
+  - [35, 10, 1.7674394359254502, 3.114760854528766, 0, 3500, 3, 6, 20, 0]
+  - [36, 10, 1.7445284701323738, 2.821455665427379, 0, 3600, 5, 6, 20, 0]
+  - [37, 10, 1.8566524267315807, 3.040564163874993, 0, 3700, 5, 6, 20, 0]
+  - [38, 10, 1.7224483641240391, 2.677513259032888, 0, 3800, 7, 6, 20, 0]
+  - [39, 10, 1.4335948166556989, 2.935511525459372, 0, 3900, 6, 6, 20, 0]
+  - [40, 10, 1.4101504020887417, 2.7049826626165476, 0, 4000, 8, 6, 20, 0]
+  - [41, 10, 2.0791014182046665, 3.2226450016600277, 0, 4100, 7, 6, 20, 0]
+  - [42, 10, 2.0234973531763654, 3.252389426348878, 0, 4200, 6, 6, 20, 0]
+  - [43, 10, 1.8960468005576916, 3.502072854352267, 0, 4300, 7, 6, 20, 0]
+  - [44, 10, 1.7856204812307228, 3.347664713163757, 0, 4400, 8, 6, 20, 0]
+  - [45, 10, 2.5311641382835446, 3.8132725195240824, 0, 4500, 8, 6, 20, 0]
+  - [46, 10, 1.8925004819819398, 3.291517157523974, 0, 4600, 11, 6, 20, 0]
+  - [47, 10, 2.210780013805357, 3.6291124619161605, 0, 4700, 8, 6, 20, 0]
+  - [48, 10, 1.3990739206772114, 2.9838081494963404, 0, 4800, 5, 6, 20, 0]
+  - [49, 10, 1.587582569468737, 2.9184310615584135, 0, 4900, 4, 6, 20, 0]
+  - [50, 10, 1.387122014340737, 2.860188665450261, 0, 5000, 7, 6, 20, 0]
+  - [51, 10, 1.2050464315759775, 2.738205937847469, 0, 5100, 10, 6, 20, 0]
+  - [52, 10, 1.4253549010896647, 2.9472654276358163, 0, 5200, 8, 6, 20.01, 0.01]
+  - [53, 10, 1.3542242723897868, 2.627784516781025, 0, 5300, 9, 6, 20, 0]
+  - [54, 10, 1.805176389352054, 3.042830033700103, 0, 5400, 7, 6, 20, 0]
+  - [55, 10, 2.1600228944199626, 3.406632842056355, 0, 5500, 6, 6, 20, 0]
+  - [56, 10, 1.7994857445291583, 3.1554026701825055, 0, 5600, 6, 6, 20, 0]
+  - [57, 10, 1.7782374112729658, 2.889468834143719, 0, 5700, 6, 6, 20, 0]
+  - [58, 10, 1.6118011070510925, 3.0576353431248244, 0, 5800, 4, 6, 20, 0]
+  - [59, 10, 2.3774144584213066, 3.5745935347469304, 0, 5900, 6, 6, 20, 0]
+  - [60, 10, 1.4872971746085588, 2.951932039682559, 0, 6000, 4, 6, 20, 0]
+  - [61, 10, 1.9854171100073363, 3.1086253699225503, 0, 6100, 6, 6, 20, 0]
+  - [62, 10, 1.5648316798014192, 2.773540788027165, 0, 6200, 6, 6, 20, 0]
+  - [63, 10, 1.1212943292315303, 2.431736356339423, 0, 6300, 10, 6, 20, 0]
+  - [64, 10, 1.5210807112174036, 2.734585132334217, 0, 6400, 10, 6, 20, 0]
+  - [65, 10, 1.8297749194390465, 3.0636646596534103, 0, 6500, 6, 6, 20, 0]
+  - [66, 10, 1.8101634635007653, 2.853000690143009, 0, 6600, 8, 6, 20, 0]
+  - [67, 10, 2.068700287098867, 3.332333137900587, 0, 6700, 6, 6, 20, 0]
+  - [68, 10, 1.5379977414972734, 3.0857477192541096, 0, 6800, 5, 6, 20, 0]
+  - [69, 10, 1.906117454902841, 3.320954706399779, 0, 6900, 4, 6, 20, 0]
+  - [70, 10, 1.6992415670518444, 3.3060448439100574, 0, 7000, 6, 6, 20, 0]
+  - [71, 10, 1.6276162802350316, 2.994105443597625, 0, 7100, 9, 6, 20, 0]
+  - [72, 10, 1.7651969954307334, 2.9368716293543637, 0, 7200, 9, 6, 20.01, 0.01]
+  - [73, 10, 1.8245894995310366, 3.2768857215948244, 0, 7300, 8, 6, 20, 0]
+  - [74, 10, 1.2629298587676645, 2.6871947999104027, 0, 7400, 6, 6, 20, 0]
+  - [75, 10, 1.5763427513389667, 2.8679077571953773, 0, 7500, 7, 6, 20, 0]
+  - [76, 10, 1.8024542243150607, 2.743087647386897, 0, 7600, 8, 6, 20, 0]
+  - [77, 10, 1.7093975255304639, 2.851154572950475, 0, 7700, 6, 6, 20.01, 0.01]
+  - [78, 10, 1.4600099312998898, 2.791960900907367, 0, 7800, 8, 6, 20, 0]
+  - [79, 10, 1.6990200068749564, 3.0980206263214902, 0, 7900, 11, 6, 20, 0]
+  - [80, 10, 1.9143826565149182, 3.177861271762524, 0, 8000, 8, 6, 20, 0]
+  - [81, 10, 1.287493264560534, 2.7277441410167245, 0, 8100, 7, 6, 20, 0]
+  - [82, 10, 1.6626804342508954, 2.9611431235208787, 0, 8200, 9, 6, 20, 0]
+  - [83, 10, 1.5358054836290254, 2.962728731506539, 0, 8300, 8, 6, 20, 0]
+  - [84, 10, 2.1531102239133513, 3.0897547911159164, 0, 8400, 7, 6, 20, 0]
+  - [85, 10, 1.706252832974284, 3.212676855022346, 0, 8500, 9, 6, 20, 0]
+  - [86, 10, 2.155945262261567, 3.255913021811153, 0, 8600, 9, 6, 20, 0]
+  - [87, 10, 1.8113891055807825, 3.088886184444795, 0, 8700, 10, 6, 20, 0]
+  - [88, 10, 1.9831173530212742, 3.222611696718831, 0, 8800, 7, 6, 20, 0]
+  - [89, 10, 1.579833648327221, 2.9066720040864356, 0, 8900, 8, 6, 20, 0]
+  - [90, 10, 1.3482708525786173, 2.7470188277579863, 0, 9000, 9, 6, 20, 0]
+  - [91, 10, 2.2452166010595733, 3.3806450790594207, 0, 9100, 7, 6, 20, 0]
+  - [92, 10, 1.8630104062422603, 3.1234001303187644, 0, 9200, 5, 6, 20, 0]
+  - [93, 10, 1.7329074012549786, 2.728965752041952, 0, 9300, 8, 6, 20, 0]
+  - [94, 10, 1.5964980067496943, 2.7607930680607717, 0, 9400, 7, 6, 20, 0]
+  - [95, 10, 1.3169129523985275, 2.7968266488926776, 0, 9500, 9, 6, 20, 0]
+  - [96, 10, 1.800388490710737, 3.0847742655224195, 0, 9600, 7, 6, 20, 0]
+  - [97, 10, 1.3437247130400507, 2.816716037069828, 0, 9700, 7, 6, 20, 0]
+  - [98, 10, 1.0383971932279483, 2.46343303864638, 0, 9800, 7, 6, 20, 0]
+# checksum fnv1a64 76535da972f421c8

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 28
+generation: 100
 inputs: 5
 outputs: 4
 config: |
@@ -48,51 +48,85 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 18244072401013019616 14731362967239904077 13769359137115316949 6474680776244039308 8346578757781313272 569613413134216230 15162859815517410137 1299719126720407024 14108813771128210800 10007896278485233549 1616825186878338155 9537985807538851257 11643976934561746282 12688489732869925585 6250466424777025545 7048536051868227226 8143617191074654439 15425866553957148984 15983240905884486204 3039305280669197577 13837815901257681246 5155168999406921268 1103636771996931975 14252739957275510163 8577849036093681388 14055963915764882568 11154800647351653711 10557811400576174924 5324829131904573732 6757587578876003555 15668777888765584483 12900127982928621502 18303790720519321318 9399998754464485224 501409123415372049 13517318551947728250 8620773310925245308 14636135579380380531 14777939342760676689 8083214074607696926 4626069836212546248 13793166046816838696 16718581708278588937 1118294299037422498 17140922261556977845 15462891628995840385 14026076672687521147 3082636570182142404 11513354206453793011 853556700565476704 11559542108277477422 17864950740999926426 7584206683017574016 15328099153818592115 17379556300282157594 2264992678634448184 11637360580685180063 962212795075645115 2271166179829940625 10299492555774643827 11899727295209501368 18386725710900642830 1290767080806751866 3581833352201864515 127042625525371441 16429212300070975626 920110275739361991 2763578279350289449 5953184104915233148 7887422801121727985 9486088219619733575 12793023348690172885 9364140716423799839 5628975983726966182 1322005288071928854 5415547472263461735 2788106362179031297 1640752475781328063 12221739729031175353 16529337972355036445 6375361895436679468 17700380650035341991 8134761477192776191 435782555257602195 17481244459837319618 9203213409202971341 9529479317557383015 4972843092833330207 6987360034099016363 12917454662234969801 6659971060242599493 7202349579031750221 10908744231176224554 16595233547684532328 7951905630849479687 4725803056926534822 6396458297952362211 941942597280994911 14446277964564566618 16758859582719607670 6482757125802598808 6701635215704243900 1762020717364331750 4555535620304591039 861157067313778544 5961403339122327246 617612004236412781 17393542322975825260 15665649078173365387 14700327734836260502 6810921159646089221 6910812490996942812 8999386046079497865 9620660976992182321 13779952899374439552 7363359968137708808 14988794846391743778 9001908325608527184 6698433861584520415 14859449063726294644 16663489776064247165 16908991516805627293 15047446977281531778 11146394288282905696 16140685028174519246 8287030434305852861 13643621766039667008 5831521011908923163 13971249422658618384 8771243148100562341 4913308952455452825 14646312199167223609 11617524432786095038 16180206997203197486 581872563997838987 7109676049811220895 13515313239382882990 13102002932945054719 17176422151500472241 13028597784172277598 9904927330684590816 13823837020129281243 2719645768459910315 15554902559892735068 12257815560926566410 15848885637536538117 12977519914887114132 14859060766075679038 4308155984385438957 6836896533314284692 2001970698733629316 7554226090952150804 7260997795417585666 4217266801038016219 8453572222094219503 5262580540775313513 365371920623921381 15937021506556095679 15412382872197554402 17183881688270417749 18205218239749571215 2791112318143140968 1822400042728626716 333457631437668108 6470015976981979776 17457896988288885903 16517442274020095860 16805601060097744841 15513871423815117272 14461608608070802145 8987418364622240343 8596852265464031341 765680503569950516 14391324801782101469 11436269623215426711 775493957929410694 15765272606894704569 11805201915949072457 6639530323450596818 8069818030322442536 8549708448765607881 17181663047819908725 3198994857103563684 6119546791594950424 17842549032096773518 12296089013375874955 8991684569889262202 11378575859564507088 242728663283595869 6600585243951022551 1964694632343101540 11158010717879229230 8318215720711940224 15865873636411242930 10176823881861349941 2587233852621793767 2528816704393847578 18068709832003567048 3399154197778377103 11919778185327545000 11756990906165408731 18446389282026255843 14989380069033108577 4788307863913701781 10319248520381817519 3925659358576474585 6302617512355302703 3380640597392899842 15932029650609508721 1490282551343787511 13904963900525740455 6809476780395697213 10398754976327695068 4148146889749117243 8243247310514021682 5608561685883937802 8030792424015049379 15389267347174872035 10614940253684583577 13025905481549142101 10396223865115472370 3510767448556623224 14901320243447212600 6625863618666320972 1806611555286736983 12715252987267851494 15632833514722235911 11372286326323222038 5995442560476938777 9573918938851290495 14024240760137196359 7401135930366952378 9931965408189438663 2358096354025132522 15909540042505206774 16590340377369748044 13262636922620807673 15341256896771248361 18043461998641263944 13545173831734250583 684972768729415388 11321159230266743534 5530071650525222020 10183760237179232578 3146746427396235074 3040779926782283908 6890623174560912554 5757885661026643923 16143391163222872120 8989437855037651403 8722747222993368436 10864623515577999730 10959000460931823186 14207753939465246700 15593534119315318844 4057206169253072880 17047903718379419411 1343552645166661341 10915459853963371434 5335837428962459846 9232984306977253413 18307336751581274460 350377389908866537 1020037373024227044 7245882907816421531 16427335362053880274 2434192750600792593 10385878265882457123 17720774325999538171 6325528445188098557 9540122030745135138 11974636455800215798 10384543073240142202 13554758624628514117 17259382794369368139 3710938036778474011 7267138934551550550 16095972951418780960 3056979942848235818 17032303514926586611 4599269953525278014 8276256959540598822 15250921606975194475 6019637732266791236 6196948340370066064 10344507388890416741 5997091924925980890 9025336532216248193 220063816323884333 4396475240525916956 9038452273447711262 8949288789586327425 15873113329390772862 6980524284818268341 13891648879262186700 12596691435696174360 9290651870031432427 17377819652938429555 5069693295733769097 13496268833313373500 17737143020217649932 6802930539604490776 524880956464204815 18143190683446348142 17662119830527374456 12615538529677724660 15330450825189462784 958767914478225677 13650560937672337701 2238564998342864209 15434952732253188644 1094562053403343257 79
-next_genome_id: 2900
-next_species_id: 54
+rng: 8432704027391739221 3313554341708068848 4771362761273369304 8724852028981510310 17609100536954799697 2147684770161053347 2066185441220500514 17114054132037587212 18276853695080577437 16712082970210016109 9753237311660849766 591689160381704581 2461796495013964668 16879925250763514059 2972009680938737019 11100830216829395015 5554601926918278672 1767285355862508628 701094892300501316 11650464519510648135 17084318536302825403 7942722651939463651 6758581406057472777 8681023191286836773 15664287557301687467 17348990787708462492 1943302424325888576 7970320445985581694 16529479887442944159 558572112828446548 3292557651805482326 13480477652763966928 7725430135453484469 2541837257608023698 5916308157682005263 16033366624693764536 10441124720195734884 14664571862789702443 17283867376814841520 11955353096446644352 16487608615020075324 11566001728633888129 7855432720318443610 12943854868529726006 6782422682663219474 13446030495468963779 11415451683218333519 10743435443383301046 10173749248550447280 17188417131633649347 2826382969946809540 1623313796718084853 8115609509506106078 9789873053933674229 16200607162096374313 1633769859394643717 8282914366097368836 11718999973324465414 17780202509251494177 3314564491116614498 9401279869556853373 6061587883830462739 7210960798938831964 7982320769748506760 12853307275634139940 6261680372767687766 8603844069742740752 7681795374260298361 4488651637216997366 7986275547937704722 13406464395734413855 5052482128215364702 7823617637142106774 12252366073196447077 2228159469297132207 11175329036513155559 12776097041126026686 12044136282282167706 7837791708086343856 2399177331990288083 10643125986849159659 2659977754827817265 1991862882634202860 17461434986480343092 5861254480520027482 3837370860372204990 5719973974214795453 7919520171826711392 12113418466806360712 7794688741722296575 18232726296342183796 1292468999126669080 6683220599199096709 2939393776253598923 9885223393546216947 13891285169176394880 946873855704515782 17125585528565136347 13767612935360342291 5480596245300496323 15627528180536868179 11950327220489095744 4774284457324751460 16677199120781024134 5906231230942367841 3116030641087454495 12651245289720884515 13645038433848354028 4229466641940910599 15634396256545243798 10680021241353818119 17614146661171535560 13330118408155872416 7369413886287433457 7158806760495763992 3774301576612695128 6548373808190379723 10948258055283567134 12661986308357084963 11761076131494378903 2819910013104607967 11902467622364794014 17964415037943349404 17007537828454314723 18363451292560481158 11391622155120427239 7426458736265061552 4693888670951519625 223791832185865839 17734259682925973043 2919563056405077354 7638816905328160393 15798666991221179424 10410315948985618893 11711362755691717493 15592705802881792650 9459057615060255017 16174463854696926454 6003636066994190817 5109775315990366118 7139298516558375633 7120011090015661079 2745706281415599516 2619860395831001445 2374445720448479768 18435642401337924371 12285801771047635712 768469532272313400 17777840506983846563 8343403215613153447 13722253523979126495 9976321494206264462 16907507737723673248 15013488091922605762 15901873095190106127 13827587459675087129 5144847841071956378 10459098126871686684 17290063414049824737 13549407814777002569 3982100344691473612 8968130110062523981 9476587790633849834 17443187756348234239 2623773230889127890 2722610941311486297 12942300710983702140 16963237285905567424 12446369743965137066 8180844891983207045 750316401572585695 6715143631626446110 5198981242318226306 11420974544120686326 1640077198446596999 1395678463770585391 16408394298664668334 4641982834699195597 13531174906599007153 12397017356661235278 3836577641855688098 14015572670843733736 17471713834536741777 1848711722634420032 16616746568702598524 4942221936067636728 16824893445517633187 8695033989222743757 15498930830290594027 3070687879086211518 11271820982594219766 15147981613943054790 14866419195392186895 11955115205151980773 5241278627930967558 13524711564274117289 10732580376586585696 10648797584408229639 14682667784238058423 6854787384476835472 5085274370878645221 14099607076258115094 16595104831647639324 14880741507562638654 9322090278720118854 579671761100708895 5967713942864869933 14683968677281530956 13868837299130971493 473274416818963803 11599181815837098277 16693507673385041331 1344886444405631288 8955536626385805552 16078067637399547043 7568465670362654710 11643793991958348739 11421738295632414368 3218103810104858779 10729632648720556831 5853808281570442198 2197831909202606172 10729465836048369237 4186656301941899909 3825069138487812643 17887662190772080947 6645609723908626004 12991424929624161316 15962878550112045897 18375982345429885125 6509660895357416366 12780320511631190115 14796666821533587031 14511616275577145785 5723450666306908753 13013970082176535206 905889308997482131 14102029803117677543 15974277718608967441 7705761922994133821 13252503797578119917 10336036090914863656 1277376478293717677 17257141181108157181 12479722587953226318 9214376559999586540 15547967557756934603 8304088623186555701 2983187716993858018 7314229652204670163 3870792580644981809 4515427394174725132 11047443865355044719 11421662085438340953 4552268173436220291 13130221557113068999 6834979646460876092 7457373220203667180 9253018303184195870 8411636591699447616 9136101815564052646 15642848977893293882 7086480203783775480 17432706353487817324 3684807237425414938 12624086137980165958 5195655695331337204 12141738143095876041 13058071695385034864 4995664865042136743 8918119047383104888 10525767695224896886 5978294687547819050 9788738664443580872 18417837533592363673 6390058982038676941 17912691234431838217 9869022600784522211 8718655323480844859 11920187310343692589 16226240264471775874 14483645345830122488 17617035680257199089 1146117335009030427 15319308724183534139 13494941497584375854 915913726976705653 1859248806469126234 1879682844538363110 16249542746928731822 7759850165682315616 15850914530274715919 10353555462704337272 3528624264749386729 1606944782977873908 11230908014439661759 9272085817409597408 14884091955201853255 13603527750425425945 9951413939023132113 14131903432644005094 10486252894673104637 7829870375393744367 18189118290507005835 1727396144171563241 1859170113248967473 4416051965864574612 17202787337495892551 1496746563720542452 13076956764797081978 14424473975139048486 436842064201259610 140
+next_genome_id: 10100
+next_species_id: 190
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 26
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 9, 20], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [9, 6, 21], [10, 7, 23], [11, 7, 25]]
-  splits: [[0, 6, 9], [2, 7, 10], [4, 7, 11]]
+  next_node: 15
+  next_innovation: 32
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 9, 20], [0, 13, 28], [0, 14, 30], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 12, 26], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [9, 6, 21], [10, 7, 23], [11, 7, 25], [12, 7, 27], [13, 7, 29], [14, 8, 31]]
+  splits: [[0, 6, 9], [0, 7, 13], [0, 8, 14], [2, 7, 10], [3, 7, 12], [4, 7, 11]]
 genomes:
-  - id: 2800
+  - id: 10000
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2365372151703573, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3256194185681056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.008976073674134, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.105574477439671, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9877110059279544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1250193288332319, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2801
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 10001
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.040537865497722, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.922792421063067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1735342422205959, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2829377738855092, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3964859623681836, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2131651748567372, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 4
     nodes:
@@ -102,275 +136,445 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6380775041060933, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2750254906416085, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8836630906638305, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2954943658509959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0045960927706763, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9086541221783813, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.49288545600482725, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9703010563731043, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5890370595212715, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2802
+      - {innovation: 0, source: 0, target: 5, weight: 1.134207006958225, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.040537865497722, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2529248177891894, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5057006296195219, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.922792421063067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1682204348167258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0782436065027463, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2829377738855092, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3964859623681836, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2869607616001393, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6546848893061227, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8083085160942779, enabled: true}
+  - id: 10003
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.015240343491954939, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.07573693110488633, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.409854526595979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3629382210227918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1230885551768974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8902447919002554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1209153054789633, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.175243756193563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.14462836787731792, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4968322993430765, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.44778033578319654, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.0613957390782669, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7177092709365887, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2803
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.41794049788287313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.084536566256682, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8155232982321734, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7405149574703329, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.1265070231020653, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5405991164441133, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3708266533795834, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3954664687852397, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7668251984855816, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9759082760627756, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4675389934947354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3999706118828179, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2829377738855092, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3964859623681836, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.9512739553575367, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5559803669251717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4481925144737007, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3395374544403373, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.307309710204806, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4433868863583121, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32317518261169015, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.291406008407792, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6071443217694301, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.040537865497722, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1612175013384185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5057006296195219, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.922792421063067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9341385635257871, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1682204348167258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.583588423107218, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2829377738855092, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.3695053624616822, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3964859623681836, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4048428731039694, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5241708580801223, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8155232982321734, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.029539599284962, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.3268590810173986, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.175286093844521, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22400854319905536, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5559803669251717, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5275569275380048, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5912281960552548, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.040537865497722, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1156449115181057, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8001208752247888, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.5463004293243245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36346928856270316, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1682204348167258, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4670245260106567, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8478291823906204, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2829377738855092, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0719966542435677, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0367176733347563, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.24418377103293604, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3510314546052409, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.3148211551365185, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5050850077354223, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08449310116921149, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4661796268457756, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.345313680949431, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2474261956473391, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.848879490762506, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6575055942204896, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5838892333343935, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7332470731933605, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.688115677947306, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0504498926371773, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1283612339248794, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21078021526450463, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.684513677722275, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5573576130327569, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.7482564032714754, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.4866549078557165, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.22482169090494986, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3141689021367475, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.042615563872906895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.688115677947306, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4283919161858004, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3258737053005268, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8712037447169434, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2187027041423364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8576642401065788, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4333631226635863, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9142016235300012, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6373974164250522, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1230885551768974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8902447919002554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48254983041600086, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1188502690478823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.060192041585519, enabled: true}
-  - id: 2804
+      - {innovation: 0, source: 0, target: 5, weight: 0.867885538058605, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.91201127397225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6672489650938669, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1106547439751453, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.1747110477456117, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9169521243816721, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.195421747717683, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7366645442596065, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.22683585777851323, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.09350949209559123, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.860277342608852, enabled: true}
+  - id: 10013
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7359168981576372, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2365372151703573, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3256194185681056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.1690189351740103, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9911057879459926, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8902447919002554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2162188750410283, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2393518553074382, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6635257519162756, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4231088909367996, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.589474614066811, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1250193288332319, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.1341750646359463, enabled: true}
-  - id: 2805
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4768948095119451, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.514461577974437, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.7319499542210004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.4424496349869713, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3287474019710691, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7912054450494415, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8847636048194081, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2012089837577105, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5873347570171075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2034406717230772, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09817602531455005, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.13290628909828428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2908858331422341, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1275727951044736, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.298537485785265, enabled: true}
-  - id: 2806
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8700918002602893, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6134469395068884, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.44704891957479526, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2723370971319734, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1416968101247016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.1579122263583725, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6355301370166846, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 5.193392561840768, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.461718613885607, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.794141793397112, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.297138376507931, enabled: true}
+  - id: 10014
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.011044477333692848, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1518236086378971, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5701670426291205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.008976073674134, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9877110059279544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.0766227358986145, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.21890308506309075, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2807
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.07680120128367346, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8002626142953582, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5381442996349386, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.3381992863834484, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8428808564616084, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9599258691143974, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9660326687223648, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.13290628909828428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.27899296263643225, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.13698102139058, enabled: true}
-  - id: 2808
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8313232154952739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7230234341859405, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.44704891957479526, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23366686829600625, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0016275878424703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.377652628462598, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1688193547242764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.461718613885607, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.4505841127806605, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 10015
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.998583440094335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0816948446541995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.825714355881729, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4012899116133448, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7120218948645682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.027965006404928383, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.052231210176049, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4763411044718043, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8007947992596782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6903919502240919, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.31477518480867767, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.186769886691909, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9203662108864084, enabled: true}
-  - id: 2809
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
@@ -378,3180 +582,3176 @@ genomes:
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.739897513984123, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0925284581482753, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.13066430685657893, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8002626142953582, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5381442996349386, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08266343903126905, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3049672181794429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.018667092236970176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8428808564616084, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4947715967350797, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.22061881623661017, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2584775153455585, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6999395495334613, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.145012658433225, enabled: true}
-  - id: 2810
+      - {innovation: 0, source: 0, target: 5, weight: 1.0040445220979277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.08184722934922739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.44704891957479526, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23366686829600625, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1297933485348976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.026584241438133427, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.041875168533534, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.19686886213348503, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8313232154952739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.2752067773430955, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.805554854050869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4430990162973658, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0016275878424703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4733362680372053, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3874041626009466, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.827124797724998, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.586191671782043, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8313232154952739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7614506545197237, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.23366686829600625, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.050171618276385, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.2592534064961465, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0016275878424703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5018200919827437, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.461718613885607, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.815653080465302, enabled: true}
+  - id: 10018
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4217307655505964, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.986963032729141, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08449310116921149, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4661796268457756, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1313810609664006, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2474261956473391, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.848879490762506, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5854081076959652, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4678028275483082, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.0387915099077538, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.40078085754336124, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.8628218963923615, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2420346579807402, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6188149697687846, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08449310116921149, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.848879490762506, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0016275878424703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.9614586335539204, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.25067589233702947, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6989742702874595, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8656014224566067, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8084411068626323, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0040445220979277, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.40460857664895356, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.710072988000726, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.106582091595059, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1533618477091754, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.646469124643871, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1297933485348976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3449285080493283, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3981462647452139, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.041875168533534, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5631729729080615, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.91201127397225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4656821133291047, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1106547439751453, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6299191480170063, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3264159618121474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5888059615038053, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9169521243816721, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.195421747717683, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9637319516745493, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.464112808916827, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.228487197292528, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3528015376561364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.45877995120469, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.129061042941367, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6980011138427649, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1045289388883364, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11218853342542101, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9990759263139521, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6831422815367936, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2653591457694384, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8639963572341041, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.184251658244168, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0249305098408583, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.850890423851581, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6256067369804201, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12149226355029963, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8425693399111296, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.125917742453432, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4081909924685592, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.8848645226513625, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07168073120789842, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.36970490070182227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8002995722129427, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.792312077900137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.18558959997979, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.061008018256667, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7496259123281506, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8639963572341041, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.184251658244168, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.056624801418996444, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5002786587538419, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.22104414968940833, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.880841339153808, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2505750324886836, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2847066446928829, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.23607662398562532, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.2500413814336215, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6221403415745148, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.427991674222336, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8682737078511127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9686784869838854, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6809413585139779, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.1960186515524318, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.30981662332384374, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.22940192133457163, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9421187064227903, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.10428933996760359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.17512265824839, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5008382450583758, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.2614431480478007, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3921205092141027, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8323830146815177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0645832766935767, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.688057006140961, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8639963572341041, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.08013453911642798, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.368461612298023, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7359168981576372, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8045498905486963, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9142016235300012, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.778670098989393, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.04935041381549876, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8902447919002554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.174652468082559, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5369943666682424, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.175243756193563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9718165534990908, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.44778033578319654, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2283808329380546, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1188502690478823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2811
+      - {innovation: 0, source: 0, target: 5, weight: 0.26118336748789506, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2890965826444314, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.56383545655098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7312143341591613, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10033
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.4668634253365145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.02684047957839586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1443031024806696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7223974033880028, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9423474819813699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.308748159318231, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9086541221783813, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5211791966608535, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.869547079608894, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3259711260327077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0262734732354692, enabled: true}
-  - id: 2812
+      - {innovation: 0, source: 0, target: 5, weight: 0.6092977060009108, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.306500815875582, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3359404237314534, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5912653067357696, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10034
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.221711259613513, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.22661195949863355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5921129027264449, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3094759014043187, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.26130339797604507, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3367674665352022, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2813
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3001578456200793, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1418529950516119, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5598278424492544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3683207735163583, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9228997983581109, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1712608297319242, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6983861896872524, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9599258691143974, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.34028887272714803, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5609034018604605, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2908858331422341, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.4268527018607653, enabled: true}
-  - id: 2814
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.42924639051889113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.445761216301527, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4040525837626119, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.0744449646928595, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2898925749003768, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7749033792523778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5019989341671113, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.048765747049023, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8639963572341041, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.184251658244168, enabled: true}
+  - id: 10035
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.20689575071330962, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4465278819698844, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.11895905712316635, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.42619989928592183, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.46563491854935013, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7759583997131598, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3064011587206878, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0403117069965515, enabled: true}
-  - id: 2815
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.36902855307743043, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5701670426291205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5630455175562408, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08806554296428715, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8007947992596782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6903919502240919, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3259711260327077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2816
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0806087978073629, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2750254906416085, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8836630906638305, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9423474819813699, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0690289863699087, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9086541221783813, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3143518991682233, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24014953224427066, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2817
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0265734466030323, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.176385009143384, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.31447841528733134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3256194185681056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6858533794351049, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.44229628681004085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.105574477439671, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1465454295118913, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4043229226784214, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2818
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.657882334753208, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.80836177958134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16823372428301855, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48254983041600086, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.10912831433062864, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3259711260327077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2819
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7359168981576372, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.15750281641636238, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9142016235300012, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6493969654694101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7177214199404375, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1230885551768974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8594332396128892, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7166948862431561, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.175243756193563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1188502690478823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2583257947683704, enabled: true}
-  - id: 2820
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9300042731277864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6294102750176098, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07570064412896266, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7299589135280944, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16823372428301855, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.329859664540942, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48254983041600086, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.3703474198254622, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8495445587884052, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9659087390741771, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4757332639126012, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3259711260327077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2821
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.6181544228884484, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.8974439349630674, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1572659003666278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.876634876008565, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7201207287329012, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4699388563000086, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8007947992596782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6903919502240919, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2822
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5408198904725878, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.01648878019755745, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7775185485205722, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.008976073674134, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8428808564616084, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.18641697828877557, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2908858331422341, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1250193288332319, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 2823
+      - {innovation: 0, source: 0, target: 5, weight: 0.6980011138427649, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4302938296158936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8697914893238675, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1488494774118307, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6941375447044222, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.03226620223876914, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.388646969040741, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6086247652571153, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10036
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2346910789759828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.008648133696353727, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4012899116133448, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6866380820861044, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.09491610278083404, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3287474019710691, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7912054450494415, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5543927206960655, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.425153105916878, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.549620842568036, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5921676839899666, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09817602531455005, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.43400634385284675, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.3534722530399694, enabled: true}
-  - id: 2824
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6340236785301114, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1098776315085463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22089152927622058, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9368578752207537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.033792557066274, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8702487921970571, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.935089149988848, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.110522676585266, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8391452128198282, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.004004055556857, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.184251658244168, enabled: true}
+  - id: 10037
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0925284581482753, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0733010796440478, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7612051515820675, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5381442996349386, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1712608297319242, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7963897502893698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.34147333164160487, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8428808564616084, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8257061399069353, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.13290628909828428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2785563376398459, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0367187738463324, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.508263001058871, enabled: true}
-  - id: 2825
+      - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.07261829905058947, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6642858382575865, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9979409441517382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.551291771457108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7737748284671102, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.91924238819761, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.9903251188224607, enabled: true}
+  - id: 10038
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.35681139010825313, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.508859077787926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6866380820861044, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4739233706077485, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19692132773582535, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.056192868557784714, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.425153105916878, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.948063888534176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9102904170168187, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.013088049853559443, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6545413319136899, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0159825858593607, enabled: true}
-  - id: 2826
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7359168981576372, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3753898541037581, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5701670426291205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9437108799860028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.028789270516811377, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5411116146799508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3664524237625033, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5537206484396234, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8356318531782971, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.27103902406751723, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.2631129151286287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.44778033578319654, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.21890308506309075, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6255729232518452, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6744372092253201, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.834525429530805, enabled: true}
-  - id: 2827
+      - {innovation: 0, source: 0, target: 5, weight: 0.6980011138427649, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9335278457133518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1722625007790024, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.027436715877658, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4485989700847881, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.664204779973821, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7527777342219605, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.28724585457068774, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5087284867299071, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.00970817293078, enabled: true}
+  - id: 10039
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0968933284609728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8002626142953582, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.160034936611023, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.8974439349630674, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9206887054870952, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.2052974524359854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8428808564616084, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.18641697828877557, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.13290628909828428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2908858331422341, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0367187738463324, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.3112335019280206, enabled: true}
-  - id: 2828
+      - {innovation: 0, source: 0, target: 5, weight: 1.9258565240345455, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9624710785902155, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4686884047422927, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9131811022048097, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3331525953010155, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08425948385546067, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3572988235084713, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.676947573296955, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.16621537213343887, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.23841168144582447, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0036067572235905, enabled: true}
+  - id: 10040
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.767049384417178, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0816948446541995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4012899116133448, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7766107145109263, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.14858398028267383, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3287474019710691, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7912054450494415, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2402536275033637, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8913207871586304, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6257143041531873, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4252903840407305, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09817602531455005, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.028865974917176684, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0281343106014613, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.298537485785265, enabled: true}
-  - id: 2829
+      - {innovation: 0, source: 0, target: 5, weight: -0.0721298024325352, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.496008714339168, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6158704740513536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.22721591112292994, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8503163824959543, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0136319229746098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1182145097345955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.7925652768709535, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.16252068495407984, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.36415666177778105, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.06097293569926565, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.307585043692612, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.2548384533919394, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.449871755133578, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4266695231359607, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.121193589401467, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0136319229746098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5635610887812952, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3923246163016434, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7096226878247478, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2863567421930817, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221437660729137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6782901255390571, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.12971147848729614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.154827816344659, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5775480663790464, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9051974666272986, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.15881576257555974, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.608299651777723, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5815826225028886, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9475435813814326, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6920135044399496, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.344185651055382, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.24758551712847, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2014804265361905, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15446838674245966, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.5585925129765252, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6219516003856387, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9422998140186033, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.27970949699043096, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1812591714715162, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.769017990506138, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.19238090605215627, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.10293595666034316, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.1252538859857556, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2969613090423464, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.049983209020981745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8798409010045313, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0136319229746098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.108223399709105, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5815826225028886, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6678133238992823, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5493625358103316, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.467823662384697, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38771731053529496, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1803138002974916, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0136319229746098, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.5867908594157565, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4455250138592929, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0915431731735137, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.111675703563785, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6377391214464166, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.06300223429610541, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8935055128515252, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.46735039269959444, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.38241654080057075, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7274086495778274, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.24556809112732497, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8461604490083867, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7130397407571445, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.025102496840513, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0243733189938653, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.3841963002891586, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7516816880573174, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.293334265740218, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5065768975543163, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.747407240201369, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8437414705033173, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.26971578001373375, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13660495332809686, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.8706861364176757, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5815826225028886, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9096465046084057, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.29284047040740213, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.8250899720672025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6505459862418745, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.97364110761351, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7639940264975751, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2985100815897255, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5966572610071641, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.9547268762966343, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.524547104544524, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.266899454772337, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062691536661233, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6872897726989532, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18883347151461277, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.22393958051835675, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.636791113874961, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5839819230147311, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.913079517719401, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.0562010924192204, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7667684759436266, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.0727078131741754, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.558094270366911, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.496450110458386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.339643093119801, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9716764046587139, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9144315434208634, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.889130783967313, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.23580741133010918, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.392016293333938, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7749898231089503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2928249597108489, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1373480667117317, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0429694394816487, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.598388187500999, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6692284754997018, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.3865399598625674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3044433904928106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6803290502232544, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.294898164932092, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.16694081396840926, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.3530527005166149, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.296067922426697, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.43641972313607225, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.537821354504991, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.31392205233289316, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9009643608519585, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3044433904928106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6803290502232544, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4562380908872974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.944502313098272, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8858454578106674, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.31392205233289316, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.2128073932610124, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.8446661878939885, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.733079546191613, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.14437273095685366, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.203282220898302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8579279454399614, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.484779362121196, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6488068070368435, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.118348545494835, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4748236194014334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.64240289637968, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.229050034800065, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5290352798663185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.48291066665204974, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3365667110717415, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.003283823036576, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.192561109527689, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6605705320979652, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.961252814707498, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7730700680182683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3667642757570657, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6727926346945653, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.166418037930056, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1212159280998915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.31492160798512925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.65946946308508, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1093157289881814, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.2062541666513855, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2545875370321458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8057514961471295, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5017448061519058, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3044433904928106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.194042454824095, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.3604724269961985, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2322566426645064, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.27403214156859457, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4613492788721882, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7848419174271614, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9303300201716042, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.56767798473855, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.03871193721530608, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.830911901251741, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5763316782284558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2928249597108489, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.223348393708795, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.3290395240186696, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.31027974293432603, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8698752980666162, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9263541514808338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6165263513362427, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1079223095402297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.050593404232009975, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.478805248370642, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.155702268430889, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.16694081396840926, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.449222753879662, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5446124520492774, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.961252814707498, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7730700680182683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.13176775566090415, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.94474353711122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7339129521610346, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9921132877323076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.763434851984478, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.988468996015868, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1093157289881814, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6833205195551877, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9952139579679828, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3267200510772663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7732041850323805, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.24009040936143183, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.45711244799912504, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.0638432120916268, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3792444979478808, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.650283409681835, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3625958011741204, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3087987821937337, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.746512958285894, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1761358170056644, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7575697097944962, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17178596124501666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.40522316381736034, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6483055976064644, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.3920217744188004, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.6593664846470135, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8198254677369257, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.38375671733609, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.325323478230184, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3044433904928106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4562380908872974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1376248551199113, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.16694081396840926, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.56767798473855, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12048467416398739, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.961252814707498, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.6068043197220296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.478985377007326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1079223095402297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3180439894043723, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.877539562892403, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.154242769481684, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5446124520492774, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.208687642163332, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.19382543234311803, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7730700680182683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2686423063339016, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38103978269037264, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5999866623385582, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5708984255776852, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.4254344158016231, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.30253113025060985, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.40472554452606, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.19554530216233754, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6165263513362427, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1079223095402297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3180439894043723, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2205019350500701, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5656704568332547, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8436607198570762, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8644240425307796, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.961252814707498, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7583055772179172, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7730700680182683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.0224779571951137, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6871627603221828, enabled: true}
+  - id: 10074
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5241478890213367, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5964097365632774, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.166418037930056, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2686423063339016, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.4877109047280506, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.403035444386302, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.03814878271542943, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3403573250327101, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.8145782693614196, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.021920445759922, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2854107738536, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6655399163850635, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.7606151645386108, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3763486843890952, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.907612696767293, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.279498370095423, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5399308551191497, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2205019350500701, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2876922931832022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.11010813399826616, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6811123436349569, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.4418760220557125, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10926944684557116, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.13832565326757065, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.970361029296945, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9522038514067919, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.07045903545935489, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.022779015686473, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8836202143571972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9997782320506001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.349428196919783, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.046156141692372976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.2592467589548766, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2928249597108489, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6125950371883556, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.203965215692678, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5239907714292713, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.77511149451769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8576167614030181, enabled: true}
+  - id: 10077
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8230490310978451, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9194341473701408, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4570901678896807, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.19835084456437452, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8691197874360228, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.007509052142087691, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.4887019643040986, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8347393871501845, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.752509402861145, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04831172154839844, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3315399070218469, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2941412284092297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6692284754997018, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.31492160798512925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.298515174418479, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.03785411398623949, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.163108857040213, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7844890383580534, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1079223095402297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1463713665632838, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.2305318256641256, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.31492160798512925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.007401891526640059, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6819810593431014, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.38375671733609, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7730700680182683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.587496216927498, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4937867249908297, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3185115659302467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6118440161588452, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3403573250327101, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.003283823036576, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.48652334503670974, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.2950715045270413, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24760313583152607, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.38375671733609, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.1436767284645596, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3763486843890952, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1926253332745043, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.372840250646745, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5891397887925967, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2205019350500701, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20256184073513195, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6146969213891453, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4979663960812184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8966310847797088, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8702315884969162, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5506657195704265, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.9037046973105243, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 10082
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0925284581482753, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8002626142953582, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5381442996349386, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6047833119498234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1712608297319242, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.981694046547801, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3168203018604148, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.41574619184946837, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7655431754604318, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3951613587791404, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.485598068803498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.18641697828877557, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7070308873726192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.13290628909828428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2908858331422341, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3869018343648523, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.0941586018175857, enabled: true}
-  - id: 2830
+      - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.466246978376037, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.758773322853831, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.31492160798512925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3989938375026007, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.619080611490361, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.826437152782803, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8163095842713026, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8964091132218943, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.07243816880771034, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2232134683412264, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8540037610023515, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4274575990207222, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.603316324383846, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8081180835682729, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9527982478189145, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3044433904928106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6803290502232544, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0281428165517428, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.070245853704591, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.7800463829004185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.24776302694907149, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5932320367619024, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05237975600189487, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.5243411782420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3556836777328545, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0772872223709244, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4511971782283681, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6314245033573247, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8422526582831884, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.15171747750961667, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.4767300398514647, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.25345092009886305, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6335838378353557, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4403411662943457, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.22862483032203637, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4770439070438427, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3110694664406892, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.046611920119497885, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.2374194595684784, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8513862408897384, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.982209908697842, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10086
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.701212178812582, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0858089334699237, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9699307009503751, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.560290522462238, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.634694835433618, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.651246352850528, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7816547992389808, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.147608594864223, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.672369110044684, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.151529426761107, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.282619979669804, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.496888629021683, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4474384731312007, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.727247866891882, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6026912976517333, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1952492087705745, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6367160358293034, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10090
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6376327511728287, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.30881777453592985, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.19462497621078145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.079075507806102, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5777317175108947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3542540885699812, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7888632319056583, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.897400307253618, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10092
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268843073266224, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.18240237998919662, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8235821320513382, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.016391484621555, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1600449780216144, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.799162422011439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9471379845146475, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0544969919252145, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9877110059279544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1412322714823928, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5577385050871866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1367737389141087, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5637782082631537, enabled: true}
-  - id: 2831
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5915220835814651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5328966159044182, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5598278424492544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4097742668505057, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9228997983581109, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4739233706077485, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11515250007848771, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39039644854791683, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.948063888534176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9102904170168187, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.813968991647757, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.979300936484975, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7006841090169831, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2832
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3685343732083703, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1826018192130854, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4593033364540873, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8831180207706699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0917424533067265, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4450115159391128, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.49868414659093285, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46852252958440443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8392161268313286, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3259711260327077, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9874262894960957, enabled: true}
-  - id: 2833
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.36902855307743043, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9791623606315185, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.6563896397327458, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.407720657931496, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.377108859314362, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17243844096440164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.054309500325315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0097079640064228, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6561993713499539, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8734511207282123, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.019026889581420736, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8007947992596782, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6903919502240919, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09027810063470737, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.081017636341317, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9224703496380444, enabled: true}
-  - id: 2834
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0527664602828195, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0375380139376316, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8747516318723587, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9035377462999572, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1335610826305222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6303501069203689, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18670224987257478, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1600295694272758, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3774404384800082, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.25171604302592643, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.05624609574245834, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3918429530716784, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9524753366871795, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.14737600284698404, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1094343851641801, enabled: true}
-  - id: 2835
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4199856407690603, enabled: true}
-  - id: 2836
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8208816139008488, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1265531277829302, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.10041275505868497, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.046291993321699226, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6431915946320531, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5484840819574586, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4199856407690603, enabled: true}
-  - id: 2837
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0406169743273774, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6816181620488366, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2775684302007949, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.225680575956873, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2838
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2195997909795577, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.38449233732687604, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.092627034282528, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.124557307831345, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.48677661295211594, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.173139532839544, enabled: true}
-  - id: 2839
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1774336873707907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9256300127928725, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 3.578501542136528, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4199856407690603, enabled: true}
-  - id: 2840
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7079627299132929, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2260346049303186, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7444346902843066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.40417015774164566, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2841
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.867315346834658, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.453677446236256, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.819025153413666, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46856876964697713, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1228800153982594, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.1684410393614373, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.5410904294577323, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.7603991394767107, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6140871858991712, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2345825567449387, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2842
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7160372354251976, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0632067494415978, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1371834345551382, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7052962000088533, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8706762389739249, enabled: true}
-  - id: 2843
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2345639786320355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.36719936183842194, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3009870432396396, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32331051420118007, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2780047691658143, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2844
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2824512630171456, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8384726110683944, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0572339125238965, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.3793100821295776, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6140871858991712, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0581875357850659, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2845
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.03193842347951459, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.432983342237902, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9416996494705514, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6063002354055845, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.085543611761166, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.9610668695024143, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.3368090363367644, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.5748107885734948, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.0069100890477462595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3923326651304379, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2846
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6538988324957526, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4475253954262843, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.09734307892040484, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.008777603065275086, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2847
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6774250018384802, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.183937913012061, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.9033485965731414, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.15056130919491295, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9867088252094536, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7104684273982825, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.910174893462835, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.7066524156828646, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3257132958069474, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1486800830546981, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5547935692635557, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7277130167010938, enabled: true}
-  - id: 2848
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6511448065586982, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7476079099933854, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.151485861569852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3199813254766274, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6140871858991712, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2849
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.432983342237902, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.514773699504024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.394667827553379, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.47866372831896375, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4712713491453406, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.02096536003516103, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3991074323440713, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7395208289329432, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.770953223348964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6537727082760523, enabled: true}
-  - id: 2850
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.836447696649229, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.89504646224988, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2205164607982635, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8671828755703289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9171236908340668, enabled: true}
-  - id: 2851
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4174962226204388, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.24305458164103216, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.08133706491665371, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5311739745634736, enabled: true}
-  - id: 2852
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1252642496220235, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.24462699700926704, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.559127563815818, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.1109934215391081, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9757090187698549, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3266446601760706, enabled: true}
-  - id: 2853
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6675855893381186, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9630375134291537, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.221873725541562, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7104684273982825, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.725514358630605, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3328139668897562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.0576335870964577, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6140871858991712, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2854
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3207382207238083, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.64541768918294, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.19151675633898807, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7104684273982825, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.1449128614743653, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.06177403488684163, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0564796098893385, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2855
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8995852071945865, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.010455849848788556, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.9758964188886066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4533273410946374, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2856
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.11151340482528471, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.16499008972842258, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5430987988518288, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7168393348732737, enabled: true}
-  - id: 2857
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.371734565171657, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.290876301922742, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5506261443794194, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.4034814821989112, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.16176004601680005, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.25614912674478874, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2858
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.38243692529851336, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.706339512188579, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4074252896722944, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4236876950553974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.8881343642093358, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.0957739272098186, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.846310245500997, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1023713290726185, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2859
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.83335397787177, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9603524670321293, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4468736100933588, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.24408128099038295, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9089212503780177, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.002866465183000072, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716551050493125, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1043036822186019, enabled: true}
-  - id: 2860
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3080834028294714, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5998024996430313, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.733707967647825, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.05437285139533832, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.006743285418172457, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7799207830619312, enabled: true}
-  - id: 2861
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.436899505163841, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.39188036561691475, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.38662542656319554, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1559685095955272, enabled: true}
-  - id: 2862
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1189063069289914, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.10306647427546856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2758456538101971, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.003604356950211468, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.11125039388813374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6259460782041595, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9550087440653114, enabled: true}
-  - id: 2863
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.762839402703918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6621937271927981, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6049171336553172, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2396761305910054, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.5038649788148524, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.342080728722884, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.1475670557841448, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2864
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6770685251365555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8387001632829392, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19029225652629242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19998732765453076, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3629181631843084, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3027321698337511, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.5200011818585675, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13579457772774736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6161900817591824, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4786336869942023, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1975106796358369, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8624920094509864, enabled: true}
-  - id: 2865
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8031674576305121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2499121283610743, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.432983342237902, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6211080756281226, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7104684273982825, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.0370958916738533, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.0987394530865775, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.350433979541972, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1352710396170217, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2866
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.208660755852652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9440821819316705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.432983342237902, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1818671702646004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.087534858320675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21369692989995728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7003041991238659, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0870468235201145, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1617468797174444, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.381744248910699, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.854752832780096, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24857354273981258, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9971857862130757, enabled: true}
-  - id: 2867
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4503338887216923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5290152855017873, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.432983342237902, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.15175136625453162, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7167939025564585, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1056797952390538, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5474488156069035, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3415640781828684, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44177651442441346, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.200617983740337, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6607727579890896, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6140871858991712, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1521063108053364, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.15113724622022168, enabled: true}
-  - id: 2868
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20330721816315128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.46637169823276436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0175527755000304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5114145121022972, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2100738078240085, enabled: true}
-  - id: 2869
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3526941679421647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20330721816315128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1302843579557273, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.05437984358522024, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.451486845791342, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9135929636354866, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.04445653897175139, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0844060886788611, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.203033489384009, enabled: true}
-  - id: 2870
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.105404076357835, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20330721816315128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.33035660576467596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.161035052141868, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1978128240218422, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6506664088700818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.326793139259638, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.46637169823276436, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0638454340051153, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08755274422189441, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1752665580391937, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.22654512387459794, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.894666515715181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8287573372614581, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6693031030056347, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6223425958589152, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2100738078240085, enabled: true}
-  - id: 2871
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5293036039091035, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5931624392167674, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2986913720854962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2872
+      - {innovation: 0, source: 0, target: 5, weight: 0.6967958534630263, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4858811608511937, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2681894630342071, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6243950978487094, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.2884814466033543, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.337871992415352, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.1667161723162707, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5293036039091035, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5931624392167674, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.08252295163293494, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.1859581133411896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4965782661868405, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.042102489971836, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2986913720854962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.799652064634978, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7191698550766723, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.928060618542311, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 2873
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5293036039091035, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5931624392167674, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.13838797767582595, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.2758821017378086, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2066920130918475, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2986913720854962, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0825844590430536, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.07000559277629603, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5811648644925639, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.764397919979928, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1096737296368704, enabled: true}
-  - id: 2874
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7620032125596121, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2875
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.3384068116746803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5954573514814285, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.7468005751534683, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4259286278198781, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.2336042941488183, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.21644216371099323, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2876
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.18818503984983134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.149909490398234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6988589962157326, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4175788329033594, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0795737403480794, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2877
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7149006713965007, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3631676032150331, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.20781132960315207, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6405022954104354, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.4588671650088574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5587970078641145, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.38594903523941315, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.1012618990436804, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.09581147953015, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5396820627367782, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9423041545127726, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8312342688354579, enabled: true}
-  - id: 2878
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.37559155667979904, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1659530612563932, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6829256832498631, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4267791742403522, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4428821252044792, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2879
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7620032125596121, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1596470069510203, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.14812661882917005, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.18091933992008, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7949149701125265, enabled: true}
-  - id: 2880
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.16065337591381296, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.061092234826561, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6069299075638955, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5292871453496484, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2930019064988495, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.124641046690071, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.00026545033162894693, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2881
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.402978802493814, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1471173577884623, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0558156852228608, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.030685030207613456, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0643687561055057, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7346419205062427, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.1588365997319696, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2882
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0858838577941308, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6824615909865611, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.1180838138245763, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.006699058014056236, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6078770385974821, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5151805958113883, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2883
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.473739239927926, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9413445058237893, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.04409400925733353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1041429145468667, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7771044137564564, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6967229877316725, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5277825142596857, enabled: true}
-  - id: 2884
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3117249437974018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6732104779052537, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0212282091729277, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.3882030511193089, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.6951925088186512, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.10890504876700438, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.512522864443987, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.008449337879384115, enabled: true}
-  - id: 2885
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5896050316708785, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.18825823673774295, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.460111622272436, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.761426123729984, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3331895349774803, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.117134359358537, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.44776303540494256, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.46060450698357047, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9591632825314154, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2886
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.1537106849053346, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.33394959890520637, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.933878123775473, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.3344610689471982, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.14538242540530955, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2887
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5485833456061624, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.18800378664975992, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1561964456962681, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6554677456078414, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2888
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0370594792640255, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7620032125596121, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.019082658640607, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.34825774262535436, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.34018206399775264, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7055283584144394, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.19470772304249584, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.7571978068070888, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8097332433746821, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5191698587852908, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2889
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.22430541832034784, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.19002093216402888, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.223455655396177, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7382742828458733, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.303642357413627, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2890
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3852872418902495, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7620032125596121, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10744583502776456, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 4.232276144216269, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4312816101690688, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.865477656007525, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8808698738095437, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3150958608984187, enabled: true}
-  - id: 2891
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.24608377492463296, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.544735193836877, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.9922805759854281, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7726966879255551, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.16292961050911, enabled: true}
+  - id: 10094
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.219077168573588, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.5039522811266552, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.536224304920528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2864573853976851, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5460526622774104, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2813993465999587, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30654832104643503, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2892
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3566652923794464, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6524101883294504, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7008205768341655, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2893
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.21567205031480574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6095866416202324, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.11432848064702117, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.09491623306162397, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.9259146916053662, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2894
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: gaussian}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5612120218869956, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6533252459553709, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.324793929983614, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3992858720774534, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8469517135566447, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.0712848875118905, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.2343301084675402, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44823512753757666, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2608341200902906, enabled: true}
-  - id: 2895
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6244759766951364, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.98649877291256, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7491584609784308, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.7469269365241378, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.4772051372877724, enabled: true}
+  - id: 10095
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.8991015542114393, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7051541854554642, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9324442666205148, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2896
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8435553004231577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.20855437925086617, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18605699562532574, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9830604798360234, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.9639219309772225, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6436305311362798, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.16665608555065403, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.887636867256116, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
-  - id: 2897
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7222368954189953, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6409453465813049, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.34859551305714365, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.33149904732300683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04577841646767594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24685560269991857, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.39314028516118216, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2898
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1642558128851197, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3053003179339355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2556181999363337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0022389274052629585, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3021376577092468, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.22736266988482623, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.012533023152959788, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7437357216968343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.11709721115667451, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5241224405761851, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.3845756907848505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1438867581260452, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5614580689153112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.014983862503011813, enabled: true}
-  - id: 2899
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.12285844194346, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.930423174280942, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7620032125596121, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8595217185814357, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.253334826580645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.1905851689335149, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7083505560803713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.731026231847964, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.100523623236507, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.614837184366002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.19993154050054662, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0159141451298095, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.040556614516355, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4301358530967572, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.529215587730221, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6078290892232925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1334020252215327, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.01635638097277, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8140404186391104, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5251140061990495, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9761376740461546, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.0174134001657418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3218221367218886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4471632753235866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2882768498383189, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6292963692958108, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0487966500140429, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.6013199818304216, enabled: true}
+  - id: 10097
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8424794351114505, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.9964434047446629, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.214214971803301, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.21166269295474205, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7839384584373182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6057708145581484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.043235299375800285, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.344215302378252, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5679070781727229, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.651572109632286, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3288970546810188, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7338539580437211, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.24537989364587892, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.8555689903856076, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2892938668764575, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7493628970226893, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.1999204535947907, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.23784823618422335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.241109849057279, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5679070781727229, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.651572109632286, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2123585486581596, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7338539580437211, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.17163137837467413, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4046387635161086, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.51656273970839, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.7493628970226893, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.1999204535947907, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
 species:
-  - id: 0
+  - id: 46
     best_fitness: 10
-    last_improved: 8
-    created: 0
-    members: [2800, 2805, 2806, 2807, 2808, 2812, 2815, 2817, 2818, 2825, 2828, 2830, 2831, 2832, 2868, 2869, 2870]
+    last_improved: 36
+    created: 25
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008]
     representative:
-      id: 2727
+      id: 9903
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: cosine}
+        - {id: 1, kind: input, activation: cosine}
         - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: gaussian}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: sine}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.604473203402954, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.0645389538899894, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.6716112325471912, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.6809483011739177, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.38187705621727897, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.19692132773582535, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.18000671399294743, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.593365803105668, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.15282910920643786, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.2395181379937652, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.31402988541550186, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.501095189001648, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.2042376806695321, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.04860469481408791, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.3240489118536223, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.9589129578949454, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.2858343106846157, enabled: true}
-  - id: 25
+        - {innovation: 0, source: 0, target: 5, weight: 0.7689843540974264, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.9403105682556788, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.5541808411225138, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.277296594804204, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.2436449536584513, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 2.8110821636763257, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.054790796263779, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.44922338690911134, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.7220469762832373, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.7818847877500623, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.279665541150113, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.7673555423493134, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.2143120189466206, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.6091984954351826, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.529940118820083, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.3063587019834977, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.3501109582420767, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6705523034128684, enabled: true}
+  - id: 167
     best_fitness: 10
-    last_improved: 17
-    created: 13
-    members: [2835, 2836, 2837, 2838, 2839, 2840, 2841, 2842, 2843, 2844, 2845, 2846, 2848, 2849, 2850, 2851, 2852, 2853, 2855, 2856, 2857, 2858, 2859, 2860, 2861, 2862, 2863, 2864, 2866, 2867, 2874, 2876, 2879, 2880, 2881, 2882, 2883, 2886, 2887, 2888, 2891, 2892, 2894, 2895, 2896, 2898, 2899]
+    last_improved: 92
+    created: 90
+    members: [10009, 10010, 10015, 10018, 10019, 10020, 10058]
     representative:
-      id: 2746
+      id: 9947
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sine}
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
         - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: gaussian}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.0779097638013857, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.4022097486348128, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.5563154470237237, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.648945026277188, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.4045547691386886, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.392889502388942, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.06252014954584761, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.23737018615447047, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.120054472453698, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.8570431682211128, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.5353947208248984, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.49271614229529326, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -1.0570242352049306, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.28551557411318035, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.9977504202092242, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.1331433488785165, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.4015936665424087, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.8128779518398112, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.8772587045828236, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.075837330282575, enabled: true}
-  - id: 46
-    best_fitness: 0.9524105543712562
-    last_improved: 27
-    created: 25
-    members: [2801, 2811, 2814, 2816, 2820, 2834, 2871, 2872, 2873]
+        - {innovation: 0, source: 0, target: 5, weight: 1.2207475871328393, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.9045014252422228, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.11911756973141774, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.9917935635427617, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.671773825939142, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.6299191480170063, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.29142738061888157, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.7284161208780633, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.218264276367897, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.2104092152288874, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.3444383871971042, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.096350642664088, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.16857284401133127, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -2.1553378806828274, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.5345248178630624, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.0781956469522798, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.9084522162370363, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.0775884170700436, enabled: true}
+  - id: 179
+    best_fitness: 8.543453026948509
+    last_improved: 98
+    created: 96
+    members: [10022, 10023, 10024, 10028, 10029, 10030, 10031, 10033, 10034, 10035, 10036, 10037, 10038, 10039]
     representative:
-      id: 2795
+      id: 9956
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.43210606955771, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.1597222078078997, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.626941792406328, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.7580766518869853, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9478076108607579, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.01956579705209005, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.42773379857065863, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.403872117397344, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.34812707831419926, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.4384856169914695, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.29247231895575465, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.0754341395189697, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.0790204558213945, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.058078189002412, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 3.921570425015579, enabled: true}
+  - id: 181
+    best_fitness: 9.884852518096102
+    last_improved: 99
+    created: 97
+    members: [10012, 10017, 10021, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056]
+    representative:
+      id: 9967
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.4683605109808662, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.747407240201369, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.7706401396978182, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.869933660718291, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.11375249560116263, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.556671139763037, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.0136319229746098, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.07152482877918298, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.758364920563241, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.059331110946749, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.55071041919103, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.23398339286647285, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -3.0408764345985517, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.9763329185316304, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5815826225028886, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.384066094835559, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 4.451294111124783, enabled: true}
+  - id: 183
+    best_fitness: 10
+    last_improved: 99
+    created: 98
+    members: [10057, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083]
+    representative:
+      id: 9982
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.6044200644682461, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.4383524941351893, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.6570097167671687, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.56642026463833, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.20321914025233656, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7180564074286616, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.6172915158706809, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.43796487859816025, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.6154597871402723, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.956522170256406, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.37741827774986425, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.5131347600880436, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.4305861056434361, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.3122607595729866, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.8944646404610082, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.061571046513672, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.5436427792131644, enabled: true}
+  - id: 185
+    best_fitness: 1.6261409282099613
+    last_improved: 99
+    created: 99
+    members: [10011, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097]
+    representative:
+      id: 9916
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.6347677616469356, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.8798328361781329, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.20625854831454404, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.5410118437979742, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.3804670044965388, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.4543296865406552, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -2.2786467141963302, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.7957745395297118, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.8625617479436016, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.19018590231380794, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.566253235982165, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.8968400209602334, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9782457983723454, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.8786576146232092, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.6917286279671124, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.3572791175363625, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.811134673320261, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.82304352171653, enabled: true}
+  - id: 186
+    best_fitness: 0.2960400847908875
+    last_improved: 99
+    created: 99
+    members: [10098, 10099]
+    representative:
+      id: 9926
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.015500393185603, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.23784823618422335, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -3.241109849057279, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.5679070781727229, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.651572109632286, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.2123585486581596, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7338539580437211, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.6822581596349817, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.52920845955422, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.24537989364587892, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.47820641660990093, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.6807386546151935, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.51656273970839, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.10109086732827696, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.7493628970226893, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.28176672198875047, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.22840560359721068, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.1999204535947907, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.8404293307889468, enabled: true}
+  - id: 187
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10013, 10014, 10016]
+    representative:
+      id: 10013
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: sine}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: identity}
@@ -3559,226 +3759,106 @@ species:
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.5293036039091035, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.5931624392167674, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.4832692524214724, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.8166871707103445, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 2.1379755042189754, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.4674929346393712, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.099334566665543, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 1.4178085947249142, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.0529268783265533, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.6852231449881028, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.8238408996316824, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.2986913720854962, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.13238142502051287, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.5698362285789835, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9655150721845911, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.4468404069146623, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.1830865742388279, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.8194926774837681, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.1165346240429896, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.020737460368703, enabled: true}
-  - id: 48
+        - {innovation: 0, source: 0, target: 5, weight: 0.7607743676042167, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.0298262899032204, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.8700918002602893, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.6134469395068884, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.3684947669190706, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.4783596529733785, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.44704891957479526, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.2723370971319734, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.4593720626740845, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -3.1416968101247016, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.7807769789418664, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.1579122263583725, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.6355301370166846, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 5.193392561840768, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.14381171008774343, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.5271529514278266, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.461718613885607, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.7007234420057027, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.794141793397112, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 4.297138376507931, enabled: true}
+  - id: 188
     best_fitness: 0
-    last_improved: 26
-    created: 26
-    members: [2802, 2803, 2809, 2813, 2819, 2821, 2822, 2824, 2826, 2827, 2829]
+    last_improved: 100
+    created: 100
+    members: [10025, 10026, 10032]
     representative:
-      id: 2711
+      id: 10025
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: cosine}
         - {id: 3, kind: input, activation: sine}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.4531180210839332, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.6134792823101458, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.9017893700554995, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.620598166508538, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.4933381409955344, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.5168873410358301, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 2.8834880138884933, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.5748621752085015, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.4378106222871594, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.5231582988185555, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.7890272640174916, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.33044732092501516, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.2026773464753785, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.23358922381615121, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.1455138321915377, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.1207243358022998, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.7096780802510527, enabled: true}
-  - id: 49
-    best_fitness: 1.8427095641792558e-25
-    last_improved: 27
-    created: 27
-    members: [2804, 2823]
+        - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.8425693399111296, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.036265225082412034, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.259324644393527, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.047124360366003, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.0555908880883145, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.180941533587767, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.6256493896803612, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.125917742453432, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.2604351358525835, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.4081909924685592, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.654655453410468, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.05799388047183318, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 3.8848645226513625, enabled: true}
+  - id: 189
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10027]
     representative:
-      id: 2706
+      id: 10027
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3619123622040146, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.6429779972398046, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.43756499418512207, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.3665979751559694, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 2.123553311981757, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.4933381409955344, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.8159318130978512, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.28253884559331666, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.9922158539263028, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.9789222086868195, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.5806516205252715, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.4594625667389622, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.33044732092501516, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0202427964462886, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.2658420632835812, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.1487609159860009, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.36320241941620546, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.07811347271952679, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.3851132491405744, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.3474698490367207, enabled: true}
-  - id: 51
-    best_fitness: 10
-    last_improved: 27
-    created: 27
-    members: [2847, 2875, 2877, 2878, 2884, 2885, 2889, 2890, 2893, 2897]
-    representative:
-      id: 2753
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.7058308956049255, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.518072902068184, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.1866947926836766, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.3782219996478875, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.26430836323410256, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 4.184451642230998, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.5512827502397954, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6474637581526471, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.2045985678222983, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.9521882261731467, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.6932439744915186, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.3716862808194611, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.8741758387191241, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.16475785014932115, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -2.3103201370682163, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.5563034562021715, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.231395066381486, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.5013791822049306, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.271282034682166, enabled: true}
-  - id: 52
-    best_fitness: 0
-    last_improved: 28
-    created: 28
-    members: [2810, 2833]
-    representative:
-      id: 2810
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.7359168981576372, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.8045498905486963, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.17525760036826288, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.9142016235300012, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.705518279500633, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.644677581926012, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.778670098989393, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.04935041381549876, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.8902447919002554, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.174652468082559, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.5369943666682424, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.175243756193563, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.9718165534990908, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0962703402199556, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.44778033578319654, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.03856677123048713, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.5125145065010248, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.2283808329380546, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.1188502690478823, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.9916224046171807, enabled: true}
-  - id: 53
-    best_fitness: 0
-    last_improved: 28
-    created: 28
-    members: [2854, 2865]
-    representative:
-      id: 2854
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: cosine}
-        - {id: 8, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.9769895227618903, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.949338777863173, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.21666764862604493, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.3207382207238083, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.12450412885400106, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.64541768918294, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.6268490074976085, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.19151675633898807, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.2973805182035543, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.7104684273982825, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.1449128614743653, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.2346422597164147, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -1.656749031847295, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.06177403488684163, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -2.224270115888566, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.2044799350628107, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.9751091290149607, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.0564796098893385, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.6503496531043989, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.4848770278000884, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 1.0175558606969528, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.3551086736705662, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.1485769875999505, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.056624801418996444, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.096950804098583, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.5002786587538419, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.165461112276301, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.5332369876677951, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.22104414968940833, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.880841339153808, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.2505750324886836, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.1304574024785934, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.2847066446928829, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.77380319764648, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.1299167177581737, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.6950404952766622, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.32002093704610113, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.23607662398562532, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 3.2500413814336215, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6221403415745148, enabled: true}
 champion:
   fitness: 10
   generation: 8
@@ -3846,4 +3926,76 @@ history:
   - [25, 10, 1.0607420708897137, 2.4898586898915362, 0, 2500, 5, 6, 20, 0]
   - [26, 10, 1.1952815719468228, 2.640538019489402, 0, 2600, 5, 6, 20, 0]
   - [27, 10, 1.3338005056206519, 2.9629614577201613, 0, 2700, 8, 6, 20, 0]
-# checksum fnv1a64 e83313fb72ac4c5b
+  - [28, 10, 1.141964519515445, 2.7158146815987187, 0, 2800, 8, 6, 20, 0]
+  - [29, 10, 1.60844947081184, 3.21497376377885, 0, 2900, 3, 6, 20, 0]
+  - [30, 10, 0.9725413279331275, 2.5566501586356116, 0, 3000, 7, 6, 20, 0]
+  - [31, 10, 1.2304750787033898, 2.912438247709561, 0, 3100, 5, 6, 20, 0]
+  - [32, 10, 1.2426413734131951, 2.6658354071082937, 0, 3200, 10, 6, 20, 0]
+  - [33, 10, 2.1409537414850197, 2.8677016803228317, 0, 3300, 5, 6, 20, 0]
+  - [34, 10, 2.0420296110910754, 3.3412983407685117, 0, 3400, 4, 6, 20, 0]
+  - [35, 10, 1.7674394359254502, 3.114760854528766, 0, 3500, 3, 6, 20, 0]
+  - [36, 10, 1.7445284701323738, 2.821455665427379, 0, 3600, 5, 6, 20, 0]
+  - [37, 10, 1.8566524267315807, 3.040564163874993, 0, 3700, 5, 6, 20, 0]
+  - [38, 10, 1.7224483641240391, 2.677513259032888, 0, 3800, 7, 6, 20, 0]
+  - [39, 10, 1.4335948166556989, 2.935511525459372, 0, 3900, 6, 6, 20, 0]
+  - [40, 10, 1.4101504020887417, 2.7049826626165476, 0, 4000, 8, 6, 20, 0]
+  - [41, 10, 2.0791014182046665, 3.2226450016600277, 0, 4100, 7, 6, 20, 0]
+  - [42, 10, 2.0234973531763654, 3.252389426348878, 0, 4200, 6, 6, 20, 0]
+  - [43, 10, 1.8960468005576916, 3.502072854352267, 0, 4300, 7, 6, 20, 0]
+  - [44, 10, 1.7856204812307228, 3.347664713163757, 0, 4400, 8, 6, 20, 0]
+  - [45, 10, 2.5311641382835446, 3.8132725195240824, 0, 4500, 8, 6, 20, 0]
+  - [46, 10, 1.8925004819819398, 3.291517157523974, 0, 4600, 11, 6, 20, 0]
+  - [47, 10, 2.210780013805357, 3.6291124619161605, 0, 4700, 8, 6, 20, 0]
+  - [48, 10, 1.3990739206772114, 2.9838081494963404, 0, 4800, 5, 6, 20, 0]
+  - [49, 10, 1.587582569468737, 2.9184310615584135, 0, 4900, 4, 6, 20, 0]
+  - [50, 10, 1.387122014340737, 2.860188665450261, 0, 5000, 7, 6, 20, 0]
+  - [51, 10, 1.2050464315759775, 2.738205937847469, 0, 5100, 10, 6, 20, 0]
+  - [52, 10, 1.4253549010896647, 2.9472654276358163, 0, 5200, 8, 6, 20.01, 0.01]
+  - [53, 10, 1.3542242723897868, 2.627784516781025, 0, 5300, 9, 6, 20, 0]
+  - [54, 10, 1.805176389352054, 3.042830033700103, 0, 5400, 7, 6, 20, 0]
+  - [55, 10, 2.1600228944199626, 3.406632842056355, 0, 5500, 6, 6, 20, 0]
+  - [56, 10, 1.7994857445291583, 3.1554026701825055, 0, 5600, 6, 6, 20, 0]
+  - [57, 10, 1.7782374112729658, 2.889468834143719, 0, 5700, 6, 6, 20, 0]
+  - [58, 10, 1.6118011070510925, 3.0576353431248244, 0, 5800, 4, 6, 20, 0]
+  - [59, 10, 2.3774144584213066, 3.5745935347469304, 0, 5900, 6, 6, 20, 0]
+  - [60, 10, 1.4872971746085588, 2.951932039682559, 0, 6000, 4, 6, 20, 0]
+  - [61, 10, 1.9854171100073363, 3.1086253699225503, 0, 6100, 6, 6, 20, 0]
+  - [62, 10, 1.5648316798014192, 2.773540788027165, 0, 6200, 6, 6, 20, 0]
+  - [63, 10, 1.1212943292315303, 2.431736356339423, 0, 6300, 10, 6, 20, 0]
+  - [64, 10, 1.5210807112174036, 2.734585132334217, 0, 6400, 10, 6, 20, 0]
+  - [65, 10, 1.8297749194390465, 3.0636646596534103, 0, 6500, 6, 6, 20, 0]
+  - [66, 10, 1.8101634635007653, 2.853000690143009, 0, 6600, 8, 6, 20, 0]
+  - [67, 10, 2.068700287098867, 3.332333137900587, 0, 6700, 6, 6, 20, 0]
+  - [68, 10, 1.5379977414972734, 3.0857477192541096, 0, 6800, 5, 6, 20, 0]
+  - [69, 10, 1.906117454902841, 3.320954706399779, 0, 6900, 4, 6, 20, 0]
+  - [70, 10, 1.6992415670518444, 3.3060448439100574, 0, 7000, 6, 6, 20, 0]
+  - [71, 10, 1.6276162802350316, 2.994105443597625, 0, 7100, 9, 6, 20, 0]
+  - [72, 10, 1.7651969954307334, 2.9368716293543637, 0, 7200, 9, 6, 20.01, 0.01]
+  - [73, 10, 1.8245894995310366, 3.2768857215948244, 0, 7300, 8, 6, 20, 0]
+  - [74, 10, 1.2629298587676645, 2.6871947999104027, 0, 7400, 6, 6, 20, 0]
+  - [75, 10, 1.5763427513389667, 2.8679077571953773, 0, 7500, 7, 6, 20, 0]
+  - [76, 10, 1.8024542243150607, 2.743087647386897, 0, 7600, 8, 6, 20, 0]
+  - [77, 10, 1.7093975255304639, 2.851154572950475, 0, 7700, 6, 6, 20.01, 0.01]
+  - [78, 10, 1.4600099312998898, 2.791960900907367, 0, 7800, 8, 6, 20, 0]
+  - [79, 10, 1.6990200068749564, 3.0980206263214902, 0, 7900, 11, 6, 20, 0]
+  - [80, 10, 1.9143826565149182, 3.177861271762524, 0, 8000, 8, 6, 20, 0]
+  - [81, 10, 1.287493264560534, 2.7277441410167245, 0, 8100, 7, 6, 20, 0]
+  - [82, 10, 1.6626804342508954, 2.9611431235208787, 0, 8200, 9, 6, 20, 0]
+  - [83, 10, 1.5358054836290254, 2.962728731506539, 0, 8300, 8, 6, 20, 0]
+  - [84, 10, 2.1531102239133513, 3.0897547911159164, 0, 8400, 7, 6, 20, 0]
+  - [85, 10, 1.706252832974284, 3.212676855022346, 0, 8500, 9, 6, 20, 0]
+  - [86, 10, 2.155945262261567, 3.255913021811153, 0, 8600, 9, 6, 20, 0]
+  - [87, 10, 1.8113891055807825, 3.088886184444795, 0, 8700, 10, 6, 20, 0]
+  - [88, 10, 1.9831173530212742, 3.222611696718831, 0, 8800, 7, 6, 20, 0]
+  - [89, 10, 1.579833648327221, 2.9066720040864356, 0, 8900, 8, 6, 20, 0]
+  - [90, 10, 1.3482708525786173, 2.7470188277579863, 0, 9000, 9, 6, 20, 0]
+  - [91, 10, 2.2452166010595733, 3.3806450790594207, 0, 9100, 7, 6, 20, 0]
+  - [92, 10, 1.8630104062422603, 3.1234001303187644, 0, 9200, 5, 6, 20, 0]
+  - [93, 10, 1.7329074012549786, 2.728965752041952, 0, 9300, 8, 6, 20, 0]
+  - [94, 10, 1.5964980067496943, 2.7607930680607717, 0, 9400, 7, 6, 20, 0]
+  - [95, 10, 1.3169129523985275, 2.7968266488926776, 0, 9500, 9, 6, 20, 0]
+  - [96, 10, 1.800388490710737, 3.0847742655224195, 0, 9600, 7, 6, 20, 0]
+  - [97, 10, 1.3437247130400507, 2.816716037069828, 0, 9700, 7, 6, 20, 0]
+  - [98, 10, 1.0383971932279483, 2.46343303864638, 0, 9800, 7, 6, 20, 0]
+  - [99, 10, 2.1398565668944642, 2.9902009029278807, 0, 9900, 7, 6, 20, 0]
+# checksum fnv1a64 023715745fde46eb

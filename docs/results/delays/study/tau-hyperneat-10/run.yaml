@@ -1,4 +1,4 @@
-# checksum fnv1a64 b3dca3b919e06813
+# checksum fnv1a64 d011f1ec7fce0c09
 taugait_run: 1
 run_id: tau-hyperneat-10-2e8efcfd
 method: tau-hyperneat
@@ -14,3 +14,7 @@ sessions:
     build_type: RelWithDebInfo
     setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
     started: 2026-12-24T12:38:49Z
+  - commit: d7754b214ff3742ce3d2b8270618509f02512b82
+    build_type: RelWithDebInfo
+    setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
+    started: 2026-12-24T13:39:19Z

@@ -1,0 +1,12 @@
+requests: 10016
+redispatched: 40
+backup_copies: 0
+duplicate_results: 15
+stale_results: 1
+results_for_other_runs: 9729
+implausible_results: 0
+workers_lost: 22
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

@@ -1,0 +1,12 @@
+requests: 10050
+redispatched: 156
+backup_copies: 0
+duplicate_results: 49
+stale_results: 1
+results_for_other_runs: 10222
+implausible_results: 0
+workers_lost: 79
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

@@ -1,0 +1,12 @@
+requests: 10000
+redispatched: 0
+backup_copies: 0
+duplicate_results: 0
+stale_results: 0
+results_for_other_runs: 10049
+implausible_results: 0
+workers_lost: 0
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

@@ -1,0 +1,12 @@
+requests: 10010
+redispatched: 48
+backup_copies: 0
+duplicate_results: 8
+stale_results: 2
+results_for_other_runs: 10052
+implausible_results: 0
+workers_lost: 24
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0
