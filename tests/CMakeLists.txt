@@ -84,7 +84,7 @@ taugait_test(test_evaluation_msg LABEL unit SOURCES unit/test_evaluation_msg.cpp
 taugait_test(test_score LABEL unit SOURCES unit/test_score.cpp LIBS taugait_gait)
 taugait_test(test_substrate_generator LABEL unit SOURCES unit/test_substrate_generator.cpp LIBS taugait_gait fmt::fmt)
 taugait_test(test_study_progress LABEL unit SOURCES unit/test_study_progress.cpp LIBS taugait_experiment)
-taugait_test(test_committed_champions LABEL unit SOURCES unit/test_committed_champions.cpp LIBS taugait_gait yaml-cpp TIMEOUT 300)
+taugait_test(test_committed_champions LABEL unit SOURCES unit/test_committed_champions.cpp LIBS taugait_gait taugait_evolution_service TIMEOUT 300)
 taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.cpp LIBS taugait_controller)
 taugait_test(test_controller LABEL integration DOMAIN 18 SOURCES integration/test_controller.cpp LIBS taugait_gait fmt::fmt yaml-cpp TIMEOUT 300)
 

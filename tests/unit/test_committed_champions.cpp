@@ -3,7 +3,6 @@
 // under the committed results. A run whose configs are the repository's own (not a copy kept
 // with its study) cannot be replayed this way and is counted apart.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution_service/run_directory.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/score.hpp>
 
@@ -25,9 +25,7 @@ const fs::path kSource(TAUGAIT_SOURCE_DIR);
 // The run's config directory as its run.yaml names it, or empty when it lies outside the study
 // (the repository's configs, which have changed since).
 fs::path own_configs(const fs::path& run_dir) {
-  const YAML::Node run = YAML::LoadFile((run_dir / "run.yaml").string());
-  if (!run["config_dir"]) return {};
-  const fs::path configs = fs::weakly_canonical(run_dir / run["config_dir"].as<std::string>());
+  const fs::path configs = fs::weakly_canonical(evolution_service::read_run_file(run_dir).config_dir);
   const fs::path study = fs::weakly_canonical(run_dir.parent_path());
   const auto [end, _] = std::mismatch(study.begin(), study.end(), configs.begin(), configs.end());
   return end == study.end() ? configs : fs::path();
