@@ -249,6 +249,130 @@ std::vector<Candidate> candidates(const StudyRun& run, const gait::GaitSetup& se
   return out;
 }
 
+// The report's helpers: each writes one section of report.md.
+
+// One value per run of `method`: its champion's, or the mean over its top genomes, of `measure`.
+std::vector<double> per_run_of(const StudyRobustness& r, const std::string& method, bool champion,
+                               double (*measure)(const GenomeRobustness&)) {
+  std::map<std::uint32_t, std::pair<double, int>> by_run;
+  for (const auto& g : r.genomes) {
+    if (g.run.method != method || (g.kind == "champion") != champion) continue;
+    auto& [sum, n] = by_run[g.run.index];
+    sum += measure(g), ++n;
+  }
+  std::vector<double> v;
+  v.reserve(by_run.size());
+  for (const auto& [run, s] : by_run) v.push_back(s.first / s.second);
+  return v;
+}
+
+std::vector<double> kept_per_run(const StudyRobustness& r, const std::string& method, bool champion) {
+  return per_run_of(r, method, champion, [](const GenomeRobustness& g) { return g.kept(); });
+}
+
+// F itself under the perturbations: a kept fraction is relative to each genome's own nominal F,
+// so a genome that barely moves "keeps" much of a small F; this row compares what is left.
+std::vector<double> perturbed_mean_per_run(const StudyRobustness& r, const std::string& method, bool champion) {
+  return per_run_of(r, method, champion, [](const GenomeRobustness& g) { return g.perturbed_mean(); });
+}
+
+std::vector<double> nominal_values(const StudyRobustness& r, const std::string& method, bool champion) {
+  std::vector<double> v;
+  for (const auto& g : r.genomes)
+    if (g.run.method == method && (g.kind == "champion") == champion) v.push_back(g.nominal);
+  return v;
+}
+
+// What was replayed, under what, what was left out, and by which binary.
+void report_preamble(std::ostringstream& md, const StudyRobustness& r) {
+  md << "# Robustness of the evolved gaits: study `" << r.plan.name << "`\n\n";
+  md << fmt::format(
+      "Every finished run's champion and the {} best genomes of its final population (the offspring its last "
+      "generation left in checkpoint.yaml, scored here in the nominal simulator) were replayed under the same {} "
+      "perturbations, drawn with seed {}: friction of ground, feet and links × U[0.7, 1.3]; every link's mass "
+      "and inertia × U[0.9, 1.1]; the servos' stall torque × U[0.8, 1.0]; 0, 1 or 2 ticks of command latency; "
+      "and every other perturbation with the physics at {:.0f} Hz instead of the study's {:.0f} Hz, the error "
+      "reduction per second kept (robustness/perturbations.csv). A genome's kept fraction is the mean over the "
+      "perturbations of F_perturbed / F_nominal.\n\n",
+      r.options.top, r.perturbations.size(), r.options.seed, 160.0 * PerturbationRanges{}.fine_substeps,
+      160.0 * r.study_substeps);
+  if (!r.left_out.empty()) {
+    md << "Not assessed (" << r.left_out.size() << " run(s) of the study):\n\n";
+    for (const auto& why : r.left_out) md << "- " << why << "\n";
+    md << "\n";
+  }
+  if (!r.source_commit.empty()) {
+    std::string runs;
+    if (r.plan.source_commit == r.source_commit)
+      runs = ", the one that evolved the runs";
+    else if (!r.plan.source_commit.empty())
+      runs = "; the runs were evolved at " + r.plan.source_commit;
+    md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
+  }
+}
+
+// The first two methods compared row by row: nominal F, kept fractions, F under the perturbations.
+void comparison_table(std::ostringstream& md, const StudyRobustness& r) {
+  const auto& methods = r.plan.methods;
+  const std::string A = methods.at(0), B = methods.size() > 1 ? methods[1] : methods[0];
+  const bool robust_primary = r.plan.primary_endpoint == "robust_top10";
+  // The rows are collected first: each secondary row's Holm p depends on the others.
+  struct Row {
+    std::string what;
+    std::vector<double> a, b;
+    bool primary = false;
+  };
+  const std::vector<Row> rows{
+      {"champion's nominal F", nominal_values(r, A, true), nominal_values(r, B, true)},
+      {robust_primary ? "champion: fraction of F kept" : "**champion: fraction of F kept**", kept_per_run(r, A, true),
+       kept_per_run(r, B, true), !robust_primary},
+      {fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
+       kept_per_run(r, A, false), kept_per_run(r, B, false)},
+      {"champion: mean F under the perturbations", perturbed_mean_per_run(r, A, true),
+       perturbed_mean_per_run(r, B, true)},
+      {fmt::format("top {}: mean F under the perturbations (mean per run)", r.options.top),
+       perturbed_mean_per_run(r, A, false), perturbed_mean_per_run(r, B, false)}};
+  std::vector<double> row_p;
+  std::vector<bool> row_primary;
+  for (const auto& row : rows) row_p.push_back(rank_test_p(row.a, row.b)), row_primary.push_back(row.primary);
+  const std::vector<double> holm = holm_adjusted_secondary(row_p, row_primary);
+  const auto secondary_tests = std::count_if(holm.begin(), holm.end(), [](double x) { return !std::isnan(x); });
+  md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
+                    short_label(A), short_label(B));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    md << "| " << rows[i].what << " | " << mean_std(rows[i].a) << " | " << mean_std(rows[i].b) << " | "
+       << with_holm(test_cell(rows[i].a, rows[i].b), holm[i]) << " | " << effect_cell(rows[i].a, rows[i].b) << " |\n";
+  md << fmt::format(
+      "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
+      "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means). The "
+      "{}; the other rows carry their p also Holm-adjusted over the {} secondary tests.\n\n",
+      robust_primary ? fmt::format("study's primary endpoint is robust_top10 (above), so every row here is secondary, "
+                                   "and compares only {} and {}",
+                                   label(A), label(B))
+                     : std::string("champion's kept fraction (bold) is the primary comparison"),
+      secondary_tests);
+}
+
+// Every assessed run: its champion and the mean of its top genomes.
+void per_run_table(std::ostringstream& md, const StudyRobustness& r) {
+  md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"
+        "|---|---|---|---|---|---|\n";
+  std::map<std::pair<std::string, std::uint32_t>, std::vector<const GenomeRobustness*>> runs;
+  for (const auto& g : r.genomes) runs[{g.run.method, g.run.index}].push_back(&g);
+  for (const auto& m : r.plan.methods) {
+    for (const auto& [key, gs] : runs) {
+      if (key.first != m) continue;
+      double top_nominal = 0, top_kept = 0;
+      int n = 0;
+      for (const auto* g : gs)
+        if (g->kind != "champion") top_nominal += g->nominal, top_kept += g->kept(), ++n;
+      md << fmt::format("| {} | {} | {:.3f} | {:.3f} | {} | {} |\n", m, key.second, gs.front()->nominal,
+                        gs.front()->kept(), n ? fmt::format("{:.3f}", top_nominal / n) : "–",
+                        n ? fmt::format("{:.3f}", top_kept / n) : "–");
+    }
+  }
+}
+
 }  // namespace
 
 StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& o) {
@@ -344,115 +468,14 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
 }
 
 fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) {
-  const auto& methods = r.plan.methods;
-  const std::string A = methods.at(0), B = methods.size() > 1 ? methods[1] : methods[0];
-  // One value per run: its champion's, or the mean over its top genomes, of `measure`.
-  auto per_run_of = [&](const std::string& method, bool champion, double (*measure)(const GenomeRobustness&)) {
-    std::map<std::uint32_t, std::pair<double, int>> by_run;
-    for (const auto& g : r.genomes) {
-      if (g.run.method != method || (g.kind == "champion") != champion) continue;
-      auto& [sum, n] = by_run[g.run.index];
-      sum += measure(g), ++n;
-    }
-    std::vector<double> v;
-    v.reserve(by_run.size());
-    for (const auto& [run, s] : by_run) v.push_back(s.first / s.second);
-    return v;
-  };
-  auto per_run = [&](const std::string& method, bool champion) {
-    return per_run_of(method, champion, [](const GenomeRobustness& g) { return g.kept(); });
-  };
-  // F itself under the perturbations: a kept fraction is relative to each genome's own nominal F,
-  // so a genome that barely moves "keeps" much of a small F; this row compares what is left.
-  auto perturbed_mean = [&](const std::string& method, bool champion) {
-    return per_run_of(method, champion, [](const GenomeRobustness& g) { return g.perturbed_mean(); });
-  };
-  auto nominal = [&](const std::string& method, bool champion) {
-    std::vector<double> v;
-    for (const auto& g : r.genomes)
-      if (g.run.method == method && (g.kind == "champion") == champion) v.push_back(g.nominal);
-    return v;
-  };
   std::ostringstream md;
-  md << "# Robustness of the evolved gaits: study `" << r.plan.name << "`\n\n";
-  md << fmt::format(
-      "Every finished run's champion and the {} best genomes of its final population (the offspring its last "
-      "generation left in checkpoint.yaml, scored here in the nominal simulator) were replayed under the same {} "
-      "perturbations, drawn with seed {}: friction of ground, feet and links × U[0.7, 1.3]; every link's mass "
-      "and inertia × U[0.9, 1.1]; the servos' stall torque × U[0.8, 1.0]; 0, 1 or 2 ticks of command latency; "
-      "and every other perturbation with the physics at {:.0f} Hz instead of the study's {:.0f} Hz, the error "
-      "reduction per second kept (robustness/perturbations.csv). A genome's kept fraction is the mean over the "
-      "perturbations of F_perturbed / F_nominal.\n\n",
-      r.options.top, r.perturbations.size(), r.options.seed, 160.0 * PerturbationRanges{}.fine_substeps,
-      160.0 * r.study_substeps);
-  if (!r.left_out.empty()) {
-    md << "Not assessed (" << r.left_out.size() << " run(s) of the study):\n\n";
-    for (const auto& why : r.left_out) md << "- " << why << "\n";
-    md << "\n";
-  }
-  if (!r.source_commit.empty()) {
-    std::string runs;
-    if (r.plan.source_commit == r.source_commit)
-      runs = ", the one that evolved the runs";
-    else if (!r.plan.source_commit.empty())
-      runs = "; the runs were evolved at " + r.plan.source_commit;
-    md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
-  }
-  const bool robust_primary = r.plan.primary_endpoint == "robust_top10";
-  if (robust_primary) {
+  report_preamble(md, r);
+  if (r.plan.primary_endpoint == "robust_top10") {
     robust_top10_section(md, dir, r);
     secondary_section(md, dir, r);
   }
-  // The rows are collected first: each secondary row's Holm p depends on the others.
-  struct Row {
-    std::string what;
-    std::vector<double> a, b;
-    bool primary = false;
-  };
-  const std::vector<Row> rows{
-      {"champion's nominal F", nominal(A, true), nominal(B, true)},
-      {robust_primary ? "champion: fraction of F kept" : "**champion: fraction of F kept**", per_run(A, true),
-       per_run(B, true), !robust_primary},
-      {fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
-       per_run(A, false), per_run(B, false)},
-      {"champion: mean F under the perturbations", perturbed_mean(A, true), perturbed_mean(B, true)},
-      {fmt::format("top {}: mean F under the perturbations (mean per run)", r.options.top), perturbed_mean(A, false),
-       perturbed_mean(B, false)}};
-  std::vector<double> row_p;
-  std::vector<bool> row_primary;
-  for (const auto& row : rows) row_p.push_back(rank_test_p(row.a, row.b)), row_primary.push_back(row.primary);
-  const std::vector<double> holm = holm_adjusted_secondary(row_p, row_primary);
-  const auto secondary_tests = std::count_if(holm.begin(), holm.end(), [](double x) { return !std::isnan(x); });
-  md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
-                    short_label(A), short_label(B));
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    md << "| " << rows[i].what << " | " << mean_std(rows[i].a) << " | " << mean_std(rows[i].b) << " | "
-       << with_holm(test_cell(rows[i].a, rows[i].b), holm[i]) << " | " << effect_cell(rows[i].a, rows[i].b) << " |\n";
-  md << fmt::format(
-      "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
-      "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means). The "
-      "{}; the other rows carry their p also Holm-adjusted over the {} secondary tests.\n\n",
-      robust_primary ? fmt::format("study's primary endpoint is robust_top10 (above), so every row here is secondary, "
-                                   "and compares only {} and {}",
-                                   label(A), label(B))
-                     : std::string("champion's kept fraction (bold) is the primary comparison"),
-      secondary_tests);
-  md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"
-        "|---|---|---|---|---|---|\n";
-  std::map<std::pair<std::string, std::uint32_t>, std::vector<const GenomeRobustness*>> runs;
-  for (const auto& g : r.genomes) runs[{g.run.method, g.run.index}].push_back(&g);
-  for (const auto& m : methods) {
-    for (const auto& [key, gs] : runs) {
-      if (key.first != m) continue;
-      double top_nominal = 0, top_kept = 0;
-      int n = 0;
-      for (const auto* g : gs)
-        if (g->kind != "champion") top_nominal += g->nominal, top_kept += g->kept(), ++n;
-      md << fmt::format("| {} | {} | {:.3f} | {:.3f} | {} | {} |\n", m, key.second, gs.front()->nominal,
-                        gs.front()->kept(), n ? fmt::format("{:.3f}", top_nominal / n) : "–",
-                        n ? fmt::format("{:.3f}", top_kept / n) : "–");
-    }
-  }
+  comparison_table(md, r);
+  per_run_table(md, r);
   md << "\nThe emulated changes are small against a real robot's (no backlash, no sensor noise, no cable "
         "drag): a gait that loses much here will not walk on the Quadratot; one that keeps its F here may still "
         "fail there.\n";
