@@ -22,7 +22,8 @@ using Clock = std::chrono::steady_clock;
 
 static double pct(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
+  const auto last = static_cast<double>(v.size() - 1);
+  return v[static_cast<std::size_t>(std::min(last, std::floor(p * last + 0.5)))];
 }
 
 int main(int argc, char** argv) {

@@ -2,6 +2,12 @@
 # not ours and is consumed through SYSTEM include directories instead.
 add_library(taugait_warnings INTERFACE)
 target_compile_options(taugait_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+# Implicit narrowing (double to float or int, 64 to 32 bits) is an error too. GCC's -Wconversion
+# only: clang's also turns on -Wsign-conversion, which flags every size_t/int index mix; the
+# clang builds (fuzzing, clang-tidy) leave it out.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(taugait_warnings INTERFACE -Wconversion)
+endif()
 # No -ffast-math, no -march=native: bit-reproducible physics and control need IEEE semantics and
 # one instruction selection (docs/simulator-performance.md; determinism needs the same binary and CPU class).
 # GCC 12 reports false -Wrestrict (and -Warray-bounds) errors inside libstdc++'s std::string

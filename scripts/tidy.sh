@@ -15,8 +15,9 @@ tidy=$(command -v run-clang-tidy || command -v run-clang-tidy-14) || {
 }
 files=${1:-"^$PWD/(common|evolution|sim|hardware|services)/.*\\.cpp\$"}
 # -Wno-unknown-warning-option: the compile commands are GCC's (-Wno-restrict is GCC's alone).
+# -Wno-conversion: clang's -Wconversion also means -Wsign-conversion; GCC's build enforces its own.
 status=0
-"$tidy" -p build -j"$(nproc)" -quiet -extra-arg=-Wno-unknown-warning-option "$files" 2>&1 |
+"$tidy" -p build -j"$(nproc)" -quiet -extra-arg=-Wno-unknown-warning-option -extra-arg=-Wno-conversion "$files" 2>&1 |
   sed 's/\x1b\[[0-9;]*m//g' > build/tidy.log || status=$?
 # One line a finding, once each (a header's finding repeats in every file that includes it).
 grep -E '(warning|error): .*\[[a-z.,-]+\]$' build/tidy.log | sed "s#^$PWD/##" | sort -u || true

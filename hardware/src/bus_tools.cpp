@@ -222,7 +222,7 @@ std::string error_names(std::uint16_t bits) {
 
 std::optional<XServoReading> read_servo(Protocol2Bus& bus, std::uint8_t id) {
   const std::uint16_t first = kX.torque_enable.address;
-  const std::uint16_t length = kX.present_temperature.address - first + 1;
+  const auto length = static_cast<std::uint16_t>(kX.present_temperature.address - first + 1);
   protocol2::StatusError e;
   const auto d = bus.read(id, first, length, &e);
   if (!d) return std::nullopt;

@@ -44,7 +44,7 @@ TEST(Holm, NeverBelowTheRawPNorAboveBonferroni) {
   const auto a = holm_adjusted(p);
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_GE(a[i], p[i]);
-    EXPECT_LE(a[i], std::min(1.0, p.size() * p[i]));
+    EXPECT_LE(a[i], std::min(1.0, static_cast<double>(p.size()) * p[i]));
   }
 }
 

@@ -129,7 +129,8 @@ TEST(Robustness, TheLateHipAmplitudeSeesOnlyTheHipsInTheWindowsSecondHalf) {
   }
   EXPECT_NEAR(late_hip_amplitude(s, 1.0, model), 0.02, 1e-3);
   EXPECT_LT(late_hip_amplitude(s, 1.0, model), kSustainedHipAmplitude);
-  for (auto& c : s.command) c[hip] = 0.3 * std::sin(8 * (&c - s.command.data()) / 100.0);
+  for (std::size_t k = 0; k < s.command.size(); ++k)
+    s.command[k][hip] = 0.3 * std::sin(8 * static_cast<double>(k) / 100.0);
   EXPECT_NEAR(late_hip_amplitude(s, 1.0, model), 0.3, 2e-3);
   EXPECT_EQ(late_hip_amplitude(sim::TrialSignals{}, 1.0, model), 0);
 }

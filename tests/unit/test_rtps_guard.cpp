@@ -131,7 +131,8 @@ TEST(RtpsGuard, AClearDataOnAUserEndpointIsDroppedAndAWrappedOnePasses) {
 
 TEST(RtpsGuard, ClearHeartbeatsGapsAndAckNacksOnProtectedEndpointsAreDropped) {
   RtpsGuard g;
-  for (std::uint8_t id : {0x07, 0x08, 0x06, 0x12, 0x13}) {  // HEARTBEAT, GAP, ACKNACK, NACK_FRAG, HEARTBEAT_FRAG
+  const std::uint8_t kinds[] = {0x07, 0x08, 0x06, 0x12, 0x13};  // HEARTBEAT, GAP, ACKNACK, NACK_FRAG, HEARTBEAT_FRAG
+  for (std::uint8_t id : kinds) {
     Bytes user = header(prefix(1));
     submessage(user, id, 0, ids_body(kUserReader, kUserWriter));
     EXPECT_EQ(inspect(g, user), GuardVerdict::clear_submessage_on_protected_endpoint) << int(id);

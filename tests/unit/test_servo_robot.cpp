@@ -92,7 +92,8 @@ TEST(StartUp, AServoThatMissesItsFirstReadsIsGivenNoGoalButItsOwnPosition) {
   EXPECT_NE(events.back().find("joint 4 (lower_right_hip, servo 4) answers: started"), std::string::npos)
       << events.back();
   // The others were also started where they stood, torque still off at their first goal.
-  for (std::uint8_t id : {0, 3, 8}) {
+  const std::uint8_t others[] = {0, 3, 8};
+  for (std::uint8_t id : others) {
     const auto g = rig.servo(id, [](VirtualServo& s) { return s.goal_writes(); });
     ASSERT_FALSE(g.empty());
     EXPECT_EQ(g[0].goal, 512u);

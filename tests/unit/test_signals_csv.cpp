@@ -22,7 +22,10 @@ sim::TrialSignals sample() {
   for (int k = 0; k < 5; ++k) {
     s.time.push_back(k / 160.0);
     robot::JointArray c{}, p{};
-    for (std::size_t j = 0; j < c.size(); ++j) c[j] = std::sin(0.1 * k + j) / 3, p[j] = std::cos(0.3 * k * j) / 7;
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const auto x = static_cast<double>(j);
+      c[j] = std::sin(0.1 * k + x) / 3, p[j] = std::cos(0.3 * k * x) / 7;
+    }
     s.command.push_back(c);
     s.position.push_back(p);
     s.base_position.push_back({0.001 * k, -0.1 / 3 * k, 0.14});
