@@ -102,6 +102,7 @@ taugait_test(test_bridge LABEL integration DOMAIN 20 SOURCES integration/test_br
 taugait_test(test_coordination LABEL unit SOURCES unit/test_coordination.cpp LIBS taugait_experiment)
 taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp LIBS taugait_experiment)
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
+taugait_test(test_study_comparison LABEL unit SOURCES unit/test_study_comparison.cpp LIBS taugait_experiment)
 taugait_test(test_study_scheduler LABEL unit SOURCES unit/test_study_scheduler.cpp LIBS taugait_experiment)
 taugait_test(test_robustness LABEL unit SOURCES unit/test_robustness.cpp LIBS taugait_experiment taugait_sim)
 taugait_test(test_delay_ablation LABEL unit SOURCES unit/test_delay_ablation.cpp LIBS taugait_experiment)

@@ -32,6 +32,7 @@
 #include <taugait/experiment/robustness.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
+#include <taugait/experiment/study_comparison.hpp>
 #include <taugait/experiment/study_progress.hpp>
 #include <taugait/experiment/study_report.hpp>
 #include <taugait/experiment/study_scheduler.hpp>
@@ -505,6 +506,21 @@ void add_ablate_command(CLI::App* e, int& status) {
   });
 }
 
+void add_compare_command(CLI::App* e, int& status) {
+  auto a = std::make_shared<std::string>(), b = std::make_shared<std::string>();
+  auto* c =
+      e->add_subcommand("compare",
+                        "Compare two studies' shared methods on the per-run endpoints both measured (robust_top10 "
+                        "and the secondary endpoints), exploratory, Holm over all rows "
+                        "(<first>/comparison/<second's name>.md)");
+  c->add_option("first", *a, "Study directory (the report goes under it)")->required()->check(CLI::ExistingDirectory);
+  c->add_option("second", *b, "Study directory to compare it with")->required()->check(CLI::ExistingDirectory);
+  c->callback([&, a, b] {
+    std::cout << "comparison: " << ex::write_study_comparison(ex::compare_studies(*a, *b)).string() << "\n";
+    status = 0;
+  });
+}
+
 }  // namespace
 
 void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) {
@@ -514,6 +530,7 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   add_analyze_command(e, status);
   add_robustness_command(e, status);
   add_ablate_command(e, status);
+  add_compare_command(e, status);
   add_transfer_command(e, common, status);
 }
 

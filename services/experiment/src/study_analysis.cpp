@@ -8,12 +8,11 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 
-#include <taugait/config/input_file.hpp>
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/experiment/csv_table.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/score.hpp>
@@ -32,47 +31,10 @@ double gait_measure(const Coordination& c, double value) {
   return c.valid ? value : std::numeric_limits<double>::quiet_NaN();
 }
 
-using Table = std::vector<std::map<std::string, double>>;
+using Table = std::vector<NumberRow>;
 
-// generations.csv as rows of named numbers.
 Table read_csv(const fs::path& file) {
-  std::istringstream in(config::read_input_file_or_throw<BadInput>(file, config::kMaxTableBytes, "table"));
-  std::string line;
-  std::vector<std::string> header;
-  if (std::getline(in, line)) {
-    std::stringstream s(line);
-    for (std::string h; std::getline(s, h, ',');) header.push_back(h);
-  }
-  Table rows;
-  std::size_t line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    std::map<std::string, double> row;
-    std::stringstream s(line);
-    std::size_t col = 0;
-    for (std::string cell; std::getline(s, cell, ','); ++col) {
-      if (col >= header.size()) break;
-      try {
-        row[header[col]] = std::stod(cell);
-      } catch (const std::exception&) {
-        throw BadInput(
-            fmt::format("'{}' line {}: column '{}' is not a number: '{}'", file.string(), line_no, header[col], cell));
-      }
-    }
-    if (col != header.size()) {
-      throw BadInput(
-          fmt::format("'{}' line {}: {} columns, the header has {}", file.string(), line_no, col, header.size()));
-    }
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-double at(const std::map<std::string, double>& row, const std::string& key, const fs::path& file) {
-  auto it = row.find(key);
-  if (it == row.end()) throw BadInput("'" + file.string() + "' has no column '" + key + "'");
-  return it->second;
+  return read_csv_table(file).rows;
 }
 
 std::vector<std::vector<double>> leg_signals(const sim::TrialSignals& s, const std::size_t (&joint)[kLegs]) {

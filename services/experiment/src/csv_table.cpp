@@ -1,0 +1,58 @@
+#include <taugait/experiment/csv_table.hpp>
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include <taugait/config/input_file.hpp>
+#include <taugait/errors/errors.hpp>
+
+namespace taugait::experiment {
+
+CsvTable read_csv_table(const std::filesystem::path& file, const std::string& label_column) {
+  std::istringstream in(config::read_input_file_or_throw<BadInput>(file, config::kMaxTableBytes, "table"));
+  std::string line;
+  std::vector<std::string> header;
+  if (std::getline(in, line)) {
+    std::stringstream s(line);
+    for (std::string h; std::getline(s, h, ',');) header.push_back(h);
+  }
+  CsvTable table;
+  std::size_t line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    NumberRow row;
+    std::string label;
+    std::stringstream s(line);
+    std::size_t col = 0;
+    for (std::string cell; std::getline(s, cell, ','); ++col) {
+      if (col >= header.size()) break;
+      if (!label_column.empty() && header[col] == label_column) {
+        label = cell;
+        continue;
+      }
+      try {
+        row[header[col]] = std::stod(cell);
+      } catch (const std::exception&) {
+        throw BadInput(
+            fmt::format("'{}' line {}: column '{}' is not a number: '{}'", file.string(), line_no, header[col], cell));
+      }
+    }
+    if (col != header.size()) {
+      throw BadInput(
+          fmt::format("'{}' line {}: {} columns, the header has {}", file.string(), line_no, col, header.size()));
+    }
+    table.rows.push_back(std::move(row));
+    table.labels.push_back(std::move(label));
+  }
+  return table;
+}
+
+double at(const NumberRow& row, const std::string& key, const std::filesystem::path& file) {
+  auto it = row.find(key);
+  if (it == row.end()) throw BadInput("'" + file.string() + "' has no column '" + key + "'");
+  return it->second;
+}
+
+}  // namespace taugait::experiment

@@ -1,0 +1,121 @@
+#include <taugait/experiment/study_comparison.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <taugait/errors/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/experiment/csv_table.hpp>
+#include <taugait/experiment/effect_size.hpp>
+#include <taugait/experiment/multiple_comparisons.hpp>
+#include <taugait/experiment/rank_sum_test.hpp>
+#include <taugait/experiment/report_cells.hpp>
+
+namespace taugait::experiment {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Endpoint {
+  const char* file;    // under the study directory
+  const char* column;  // the per-run value
+  const char* what;
+};
+
+// Every per-run endpoint a robust_top10 study reports, primary first.
+const Endpoint kEndpoints[] = {
+    {"robustness/robust_top10.csv", "robust_share", "robust_top10: share of the final best 10 that are robust"},
+    {"analysis/runs.csv", "champion_fitness", "champion's F"},
+    {"robustness/secondary.csv", "champion_fine_fitness", "champion's F at 960 Hz"},
+    {"robustness/secondary.csv", "final_best", "best F, last generation"},
+    {"robustness/secondary.csv", "last20_mean", "population mean F, last 20 generations"},
+    {"robustness/secondary.csv", "sustained_share", "share of the final best 10 whose hips swing late"},
+};
+
+// Per method, the column's values in run order.
+std::map<std::string, std::vector<double>> per_method(const fs::path& study, const Endpoint& e) {
+  const fs::path file = study / e.file;
+  if (!fs::exists(file))
+    throw BadInput(fmt::format("'{}' is missing: run `experiment {}` on '{}' first", file.string(),
+                               std::string(e.file).rfind("analysis", 0) == 0 ? "analyze" : "robustness",
+                               study.string()));
+  const CsvTable t = read_csv_table(file, "method");
+  std::map<std::string, std::map<double, double>> by_run;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    by_run[t.labels[i]][at(t.rows[i], "run", file)] = at(t.rows[i], e.column, file);
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [method, runs] : by_run)
+    for (const auto& [run, v] : runs) out[method].push_back(v);
+  return out;
+}
+
+}  // namespace
+
+StudyComparison compare_studies(const fs::path& a, const fs::path& b) {
+  StudyComparison c;
+  c.a = read_study_file(a), c.b = read_study_file(b);
+  c.a_dir = a, c.b_dir = b;
+  std::vector<std::string> shared;
+  for (const auto& m : c.a.methods)
+    if (std::find(c.b.methods.begin(), c.b.methods.end(), m) != c.b.methods.end()) shared.push_back(m);
+  if (shared.empty())
+    throw BadInput(fmt::format("'{}' and '{}' share no method: nothing to compare", a.string(), b.string()));
+  for (const Endpoint& e : kEndpoints) {
+    const auto va = per_method(a, e), vb = per_method(b, e);
+    for (const auto& m : shared) {
+      ComparedEndpoint row;
+      row.endpoint = e.column, row.what = e.what, row.method = m;
+      if (auto it = va.find(m); it != va.end()) row.a = it->second;
+      if (auto it = vb.find(m); it != vb.end()) row.b = it->second;
+      row.p = rank_test_p(row.a, row.b);
+      c.rows.push_back(std::move(row));
+    }
+  }
+  std::vector<double> p;
+  for (const auto& r : c.rows) p.push_back(r.p);
+  const std::vector<double> holm = holm_adjusted_secondary(p, std::vector<bool>(p.size(), false));
+  for (std::size_t i = 0; i < c.rows.size(); ++i) c.rows[i].holm = holm[i];
+  return c;
+}
+
+fs::path write_study_comparison(const StudyComparison& c) {
+  const fs::path dir = c.a_dir / "comparison";
+  fs::create_directories(dir);
+  std::ostringstream csv;
+  csv << "method,endpoint,runs_a,runs_b,mean_a,mean_b,p,holm_p,cliffs_delta\n";
+  for (const auto& r : c.rows) {
+    const auto mean = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : summarize(v).mean; };
+    csv << fmt::format("{},{},{},{},{},{},{},{},{}\n", r.method, r.endpoint, r.a.size(), r.b.size(), mean(r.a),
+                       mean(r.b), r.p, r.holm, r.a.empty() || r.b.empty() ? std::nan("") : cliffs_delta(r.a, r.b));
+  }
+  evolution::write_file_atomically(dir / (c.b.name + ".csv"), csv.str());
+
+  std::ostringstream md;
+  md << fmt::format("# `{}` against `{}` (exploratory)\n\n", c.a.name, c.b.name);
+  md << fmt::format(
+      "Each method both studies ran, on the per-run endpoints both measured: `{}` ({} runs per method) against "
+      "`{}` ({} runs per method). Neither study's pre-registration includes this comparison, so it is exploratory: "
+      "two-sided Mann-Whitney U per row, Holm over all {} rows that test something, effects as in the study "
+      "reports. Values per row in `{}.csv`.\n\n",
+      c.a.name, c.a.runs, c.b.name, c.b.runs,
+      std::count_if(c.rows.begin(), c.rows.end(), [](const auto& r) { return !std::isnan(r.p); }), c.b.name);
+  for (const StudyPlan* s : {&c.a, &c.b})
+    if (!s->description.empty()) md << "- `" << s->name << "`: " << s->description << "\n";
+  if (!c.a.description.empty() || !c.b.description.empty()) md << "\n";
+  md << "| endpoint | method | " << c.a.name << " | " << c.b.name << " | test | Holm p | effect (" << c.a.name << " − "
+     << c.b.name << ") |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : c.rows)
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.what, label(r.method), mean_std(r.a), mean_std(r.b),
+                      test_cell(r.a, r.b), std::isnan(r.holm) ? std::string("–") : fmt::format("{:.3g}", r.holm),
+                      effect_cell(r.a, r.b));
+  fs::path file = dir / (c.b.name + ".md");
+  evolution::write_file_atomically(file, md.str());
+  return file;
+}
+
+}  // namespace taugait::experiment
