@@ -3,7 +3,7 @@
 #   build-release/bin/bench_evolution
 find_package(benchmark REQUIRED)
 add_executable(bench_evolution bench_evolution.cpp)
-target_link_libraries(bench_evolution PRIVATE taugait_evolution benchmark::benchmark taugait_warnings)
+target_link_libraries(bench_evolution PRIVATE taugait_evolution taugait_gait benchmark::benchmark taugait_warnings)
 target_compile_definitions(bench_evolution PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_sim bench_sim.cpp)

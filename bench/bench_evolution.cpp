@@ -6,13 +6,15 @@
 #include <cmath>
 
 #include <taugait/evolution/cppn.hpp>
-#include <taugait/evolution/gait_controller.hpp>
 #include <taugait/evolution/population.hpp>
 #include <taugait/evolution/reproduction.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/evolution/substrate_network.hpp>
+#include <taugait/gait/gait_controller.hpp>
+#include <taugait/gait/joint_roles.hpp>
 
 using namespace taugait::evolution;
+using taugait::gait::GaitController, taugait::gait::JointRange, taugait::gait::kJoints;
 
 namespace {
 

@@ -13,7 +13,6 @@ add_library(taugait_evolution
   src/cppn.cpp
   src/substrate.cpp
   src/substrate_network.cpp
-  src/gait_controller.cpp
   src/batch_evaluator.cpp
   src/serialization.cpp
   src/network_dot.cpp)

@@ -61,7 +61,7 @@ taugait_test(test_neat_config LABEL unit SOURCES unit/test_neat_config.cpp LIBS 
 taugait_test(test_genome LABEL unit SOURCES unit/test_genome.cpp LIBS taugait_evolution)
 taugait_test(test_distance LABEL unit SOURCES unit/test_distance.cpp LIBS taugait_evolution)
 taugait_test(test_reproduction LABEL unit SOURCES unit/test_reproduction.cpp LIBS taugait_evolution)
-taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution)
+taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution taugait_gait)
 taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
 taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution taugait_config fmt::fmt)
 taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)

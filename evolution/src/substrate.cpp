@@ -54,49 +54,26 @@ std::uint32_t cppn_outputs(Method m) {
   return m == Method::hyperneat || m == Method::hyperneat_leaky ? 2 : 4;
 }
 
-int joint_of_role(const std::string& role) {
-  if (role.size() != 7 || role.rfind("joint ", 0) != 0) return -1;  // one digit: kJoints <= 10
-  const char d = role[6];
-  return d >= '0' && d < static_cast<char>('0' + kJoints) ? d - '0' : -1;
-}
-
 namespace {
 
-// Roles as parse_substrate_layout's contract says.
+// Roles as parse_substrate_layout's contract says: what a role means is the task's (e.g. the gait's
+// joint roles), that each input and output says what it carries, once, is the substrate's.
 void check_roles(const SubstrateLayout& l, const std::string& origin) {
-  static_assert(kJoints <= 10, "joint_of_role reads one digit");
-  std::array<int, kJoints> inputs{}, outputs{};
-  int sin = 0, cos = 0;
-  for (std::size_t i = 0; i < l.inputs.size(); ++i) {
-    const auto& role = l.inputs[i].role;
-    const std::string where = origin + ": inputs[" + std::to_string(i) + "]: role '" + role + "'";
-    if (role == "sin")
-      ++sin;
-    else if (role == "cos")
-      ++cos;
-    else if (const int j = joint_of_role(role); j >= 0)
-      ++inputs[j];
-    else
-      throw InvalidInput(where + " is not 'joint N' (N in 0..8), 'sin' or 'cos'");
-    if (sin > 1 || cos > 1 || (joint_of_role(role) >= 0 && inputs[joint_of_role(role)] > 1))
-      throw InvalidInput(where + " appears twice in the input layer");
-  }
+  auto check_layer = [&](const std::vector<SubstrateCell>& cells, const char* key, const char* layer) {
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const std::string where = origin + ": " + key + "[" + std::to_string(i) + "]";
+      if (cells[i].role.empty()) throw InvalidInput(where + ": a cell of the " + layer + " layer needs a role");
+      if (!seen.insert(cells[i].role).second)
+        throw InvalidInput(where + ": role '" + cells[i].role + "' appears twice in the " + layer + " layer");
+    }
+  };
+  check_layer(l.inputs, "inputs", "input");
   for (std::size_t i = 0; i < l.hidden.size(); ++i) {
     if (!l.hidden[i].role.empty())
       throw InvalidInput(origin + ": hidden[" + std::to_string(i) + "]: a hidden cell has no role");
   }
-  for (std::size_t i = 0; i < l.outputs.size(); ++i) {
-    const auto& role = l.outputs[i].role;
-    const int j = joint_of_role(role);
-    const std::string where = origin + ": outputs[" + std::to_string(i) + "]: role '" + role + "'";
-    if (j < 0) throw InvalidInput(where + " is not 'joint N' (N in 0..8)");
-    if (++outputs[j] > 1) throw InvalidInput(where + " appears twice in the output layer");
-  }
-  for (std::size_t j = 0; j < kJoints; ++j) {
-    if (!inputs[j]) throw InvalidInput(origin + ": the input layer has no cell for 'joint " + std::to_string(j) + "'");
-    if (!outputs[j])
-      throw InvalidInput(origin + ": the output layer has no cell for 'joint " + std::to_string(j) + "'");
-  }
+  check_layer(l.outputs, "outputs", "output");
 }
 
 std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& origin, const std::string& key) {

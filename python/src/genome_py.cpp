@@ -10,6 +10,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/gait/joint_roles.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 #include "bindings.hpp"
@@ -111,7 +112,7 @@ void bind_genome(py::module_& m) {
             if (name.empty()) throw ev::InvalidInput("the genome names no method: give method=...");
             const std::filesystem::path layout =
                 substrate.value_or(std::filesystem::path(sim::config_dir()) / "substrate" / "quadratot.yaml");
-            return ev::decode(g.genome, ev::method_from_name(name), ev::load_substrate_layout(layout));
+            return ev::decode(g.genome, ev::method_from_name(name), taugait::gait::load_gait_substrate(layout));
           },
           py::arg("substrate") = py::none(), py::arg("method") = py::none(),
           "The substrate network the genome decodes into, on a substrate layout file (default: the built-in "

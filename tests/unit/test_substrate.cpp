@@ -9,11 +9,13 @@
 
 #include <taugait/evolution/cppn.hpp>
 #include <taugait/evolution/errors.hpp>
-#include <taugait/evolution/gait_controller.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/evolution/substrate_network.hpp>
+#include <taugait/gait/gait_controller.hpp>
+#include <taugait/gait/joint_roles.hpp>
 
 using namespace taugait::evolution;
+using taugait::gait::GaitController, taugait::gait::JointRange, taugait::gait::kJoints;
 
 using ::testing::HasSubstr;
 using ::testing::StrEq;
@@ -331,7 +333,8 @@ TEST(Substrate, LayoutErrorsNameTheKey) {
 }
 
 namespace {
-// The shipped layout with its first occurrence of `from` replaced by `to`; the error's text.
+// The shipped layout with its first occurrence of `from` replaced by `to`, read and its joint roles
+// checked (as gait::load_gait_substrate does); the error's text.
 std::string layout_error(const std::string& from, const std::string& to) {
   std::ifstream in(kLayout);
   std::stringstream s;
@@ -341,7 +344,7 @@ std::string layout_error(const std::string& from, const std::string& to) {
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
   try {
-    parse_substrate_layout(text, "l.yaml");
+    taugait::gait::check_joint_roles(parse_substrate_layout(text, "l.yaml"), kJoints, "l.yaml");
   } catch (const InvalidInput& e) {
     return e.what();
   }
@@ -377,6 +380,29 @@ TEST(Substrate, LayoutRolesCoordinatesAndSizesAreChecked) {
   for (int i = 0; i < 1025; ++i) many += "  - {x: 0, y: 0}\n";
   EXPECT_NE(layout_error("hidden:\n", many + "unused:\n").find("key 'hidden': 1025 cells; at most 1024"),
             std::string::npos);
+}
+
+TEST(Substrate, TheSubstrateChecksThatRolesAreThereOnceAndTheGaitWhichRolesTheyAre) {
+  const std::string cells = "hidden: [{x: 0, y: 0}]\noutputs: [{x: 0, y: 0, role: left}]\n";
+  // Any names do for the substrate: what a role means is the task's.
+  const auto l = parse_substrate_layout("inputs: [{x: 0, y: 0, role: bias}]\n" + cells, "l.yaml");
+  EXPECT_EQ(l.outputs[0].role, "left");
+  EXPECT_THAT([&] { taugait::gait::check_joint_roles(l, 1, "l.yaml"); },
+              ThrowsMessage<InvalidInput>(StrEq("l.yaml: inputs[0]: role 'bias' is not 'joint N' (N in 0..0), "
+                                                "'sin' or 'cos'")));
+  EXPECT_THAT([&] { parse_substrate_layout("inputs: [{x: 0, y: 0}]\n" + cells, "l.yaml"); },
+              ThrowsMessage<InvalidInput>(StrEq("l.yaml: inputs[0]: a cell of the input layer needs a role")));
+  EXPECT_THAT([&] { parse_substrate_layout("inputs: [{x: 0, y: 0, role: a}, {x: 1, y: 0, role: a}]\n" + cells, "l"); },
+              ThrowsMessage<InvalidInput>(StrEq("l: inputs[1]: role 'a' appears twice in the input layer")));
+  // A gait of 12 joints: "joint 10" and "joint 11" are joints, "joint 12" and "joint 01" are not.
+  using taugait::gait::joint_of_role;
+  EXPECT_EQ(joint_of_role("joint 11", 12), 11);
+  EXPECT_EQ(joint_of_role("joint 0", 12), 0);
+  EXPECT_EQ(joint_of_role("joint 12", 12), -1);
+  EXPECT_EQ(joint_of_role("joint 01", 12), -1);
+  EXPECT_EQ(joint_of_role("joint ", 12), -1);
+  EXPECT_EQ(joint_of_role("joint 1x", 12), -1);
+  EXPECT_EQ(joint_of_role("joint 99999", 1000000), -1);  // at most 4 digits: no robot has 10,000 joints
 }
 
 TEST(Substrate, HyperNeatLeakyPaintsHyperNeatsWeightsOnLeakyNodesWithoutDelays) {

@@ -7,6 +7,7 @@
 
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/experiment/network_drawings.hpp>
+#include <taugait/gait/joint_roles.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::cli {
@@ -32,7 +33,7 @@ int draw(const DrawOptions& o) {
   if (o.substrate) {
     const std::string dir = o.config_dir.empty() ? sim::config_dir() : o.config_dir;
     text = experiment::genome_substrate_dot(
-        file, ev::load_substrate_layout(fs::path(dir) / "substrate" / "quadratot.yaml"), name);
+        file, gait::load_gait_substrate(fs::path(dir) / "substrate" / "quadratot.yaml"), name);
   } else {
     text = experiment::genome_cppn_dot(file, name);
   }

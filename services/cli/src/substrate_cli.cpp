@@ -12,6 +12,7 @@
 
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/substrate_file.hpp>
+#include <taugait/gait/joint_roles.hpp>
 #include <taugait/gait/substrate_generator.hpp>
 #include <taugait/robot/robot.hpp>
 #include <taugait/sim/kinematic_tree.hpp>
@@ -50,7 +51,7 @@ int generate(const GenerateOptions& o) {
   const gait::GeneratedSubstrate g = gait::generate_substrate(sim::load_kinematic_tree(urdf), order, view);
 
   // The scalar parameters (thresholds, delays, rates) come from an existing layout; the cells are new.
-  evolution::SubstrateLayout layout = evolution::load_substrate_layout(like);
+  evolution::SubstrateLayout layout = gait::load_gait_substrate(like);
   layout.inputs = g.inputs;
   layout.hidden = g.hidden;
   layout.outputs = g.outputs;

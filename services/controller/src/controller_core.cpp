@@ -7,7 +7,7 @@ ControllerCore::ControllerCore(gait::GaitSetup setup) : setup_(std::move(setup))
 void ControllerCore::offer(const evolution::Genome& genome, evolution::Method method) {
   gait::GaitSetup s = setup_;
   s.method = method;
-  auto next = std::make_unique<evolution::GaitController>(gait::make_controller(genome, s));  // may throw
+  auto next = std::make_unique<gait::GaitController>(gait::make_controller(genome, s));  // may throw
   std::lock_guard lock(mutex_);
   staged_ = std::move(next);
   staged_id_ = genome.id;

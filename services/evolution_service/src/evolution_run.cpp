@@ -15,6 +15,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/generation_table.hpp>
 #include <taugait/gait/gait.hpp>
+#include <taugait/gait/joint_roles.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
 
@@ -138,7 +139,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     run_.setup_fingerprint = gait::setup_fingerprint(run_.config_dir);
     run_.sessions = {this_session(run_.setup_fingerprint)};
     const ev::Method method = ev::method_from_name(run_.method);
-    const auto layout = ev::load_substrate_layout(run_.config_dir + "/substrate/quadratot.yaml");
+    const auto layout = gait::load_gait_substrate(run_.config_dir + "/substrate/quadratot.yaml");
     population_.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run_.seed);
     write_run_file(dir_, run_);
     std::ofstream(dir_ / "generations.csv") << generation_csv_header();

@@ -7,6 +7,7 @@
 
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/network_dot.hpp>
+#include <taugait/gait/joint_roles.hpp>
 #include <taugait/process/child_process.hpp>
 
 namespace taugait::experiment {
@@ -102,7 +103,7 @@ std::string champion_drawing(const StudyRun& run, const std::string& what) {
 bool draw_champion_networks(const fs::path& study_dir, const StudyAnalysis& a) {
   fs::create_directories(study_dir / "figures" / "networks");
   // One substrate for every method and run (the path gait::load_gait_setup reads it from).
-  const auto layout = ev::load_substrate_layout(fs::path(a.plan.config_dir) / "substrate" / "quadratot.yaml");
+  const auto layout = gait::load_gait_substrate(fs::path(a.plan.config_dir) / "substrate" / "quadratot.yaml");
   for (const auto& r : a.runs) {
     const ev::GenomeFile file = ev::load_genome(r.run.dir / "champion.genome.yaml");
     const std::string name = fmt::format("{} run {} champion", r.run.method, r.run.index);

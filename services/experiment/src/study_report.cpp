@@ -21,6 +21,7 @@
 #include <taugait/experiment/paper_claims.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/experiment/report_cells.hpp>
+#include <taugait/gait/joint_roles.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::experiment {
@@ -523,8 +524,7 @@ void write_choices_table(Report& r) {
       "enabled genes only | {}{} |\n",
       nc.distance_small_weight_adjust ? "small-genome adjustment" : "Stanley's",
       nc.distance_enabled_only ? ", enabled genes only" : "");
-  const evolution::SubstrateLayout layout =
-      evolution::load_substrate_layout(p.config_dir + "/substrate/quadratot.yaml");
+  const evolution::SubstrateLayout layout = gait::load_gait_substrate(p.config_dir + "/substrate/quadratot.yaml");
   r.md << fmt::format("| rhythm | sin/cos inputs at {} Hz | the same | {} |\n", 1.32,
                       layout.oscillator
                           ? fmt::format("sin/cos inputs at {} Hz", layout.gait_frequency)

@@ -1,6 +1,7 @@
 #include <taugait/gait/gait.hpp>
 
 #include <taugait/evolution/errors.hpp>
+#include <taugait/gait/joint_roles.hpp>
 
 namespace taugait::gait {
 
@@ -10,7 +11,7 @@ GaitSetup load_gait_setup(ev::Method method, const std::string& config_dir) {
   const std::string dir = config_dir.empty() ? sim::config_dir() : config_dir;
   GaitSetup s;
   s.method = method;
-  s.layout = ev::load_substrate_layout(dir + "/substrate/quadratot.yaml");
+  s.layout = load_gait_substrate(dir + "/substrate/quadratot.yaml");
   s.sim = sim::load_sim_setup(dir);
   if (s.layout.tick_rate != s.sim.trial.control_rate) {
     throw ev::InvalidInput("substrate tick_rate " + std::to_string(s.layout.tick_rate) +
@@ -20,15 +21,14 @@ GaitSetup load_gait_setup(ev::Method method, const std::string& config_dir) {
   return s;
 }
 
-std::array<ev::JointRange, ev::kJoints> joint_ranges(const sim::RobotModel& model) {
-  std::array<ev::JointRange, ev::kJoints> r;
-  for (std::size_t j = 0; j < ev::kJoints; ++j) r[j] = {model.joints[j].lower, model.joints[j].upper};
+std::array<JointRange, kJoints> joint_ranges(const sim::RobotModel& model) {
+  std::array<JointRange, kJoints> r;
+  for (std::size_t j = 0; j < kJoints; ++j) r[j] = {model.joints[j].lower, model.joints[j].upper};
   return r;
 }
 
-ev::GaitController make_controller(const ev::Genome& genome, const GaitSetup& setup) {
-  return ev::GaitController(ev::decode(genome, setup.method, setup.layout), setup.layout,
-                            joint_ranges(setup.sim.model));
+GaitController make_controller(const ev::Genome& genome, const GaitSetup& setup) {
+  return GaitController(ev::decode(genome, setup.method, setup.layout), setup.layout, joint_ranges(setup.sim.model));
 }
 
 sim::TrialResult run_gait_trial(const ev::Genome& genome, const GaitSetup& setup, bool record_signals) {
@@ -36,7 +36,7 @@ sim::TrialResult run_gait_trial(const ev::Genome& genome, const GaitSetup& setup
 }
 
 sim::TrialResult run_substrate_trial(const ev::SubstrateSpec& spec, const GaitSetup& setup, bool record_signals) {
-  auto controller = std::make_shared<ev::GaitController>(spec, setup.layout, joint_ranges(setup.sim.model));
+  auto controller = std::make_shared<GaitController>(spec, setup.layout, joint_ranges(setup.sim.model));
   sim::SimSetup s = setup.sim;
   s.trial.record_signals = s.trial.record_signals || record_signals;
   return sim::run_trial(s, [controller](const robot::RobotState&) { return controller->step(); });

@@ -30,15 +30,13 @@ Method method_from_name(const std::string& name);  // InvalidInput for an unknow
 // Whether the method's substrate links carry delays (tau_hyperneat, tau_fixed).
 bool has_delays(Method m);
 
-inline constexpr std::size_t kJoints = 9;            // the joints the roles 'joint 0'..'joint 8' name
 inline constexpr std::size_t kMaxLayerCells = 1024;  // per layer; a bigger grid is a typo, not a design
-
-// The joint a role "joint N" names (N exactly a decimal in 0..kJoints-1), or -1.
-int joint_of_role(const std::string& role);
 
 struct SubstrateCell {
   double x = 0, y = 0;
-  std::string role;  // what the cell carries: "joint 0".."joint 8", "sin", "cos", "" for hidden
+  // What the cell carries, in the task's words ("" for hidden): for a gait, "joint 0".."joint N-1",
+  // "sin", "cos" (gait/joint_roles.hpp).
+  std::string role;
 };
 
 struct SubstrateLayout {
@@ -65,8 +63,9 @@ struct SubstrateLayout {
   bool oscillator = true;
 };
 
-// Parsing checks the roles: every input is 'sin', 'cos' or a 'joint N', each at most once, with
-// every joint present; every output is a distinct 'joint N' and all joints are outputs.
+// Parsing checks the roles as far as a substrate knows them: every input and output cell has a
+// role, none twice in its layer, and no hidden cell has one. Which roles a task needs, it checks
+// itself (gait::check_joint_roles).
 SubstrateLayout load_substrate_layout(const std::filesystem::path& file);
 SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin = "(string)");
 

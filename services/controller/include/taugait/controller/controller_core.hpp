@@ -8,8 +8,8 @@
 #include <mutex>
 #include <optional>
 
-#include <taugait/evolution/gait_controller.hpp>
 #include <taugait/gait/gait.hpp>
+#include <taugait/gait/gait_controller.hpp>
 #include <taugait/robot/robot.hpp>
 #include <taugait/sim/actuation.hpp>
 
@@ -34,9 +34,9 @@ class ControllerCore {
  private:
   gait::GaitSetup setup_;
   std::mutex mutex_;
-  std::unique_ptr<evolution::GaitController> staged_;
+  std::unique_ptr<gait::GaitController> staged_;
   std::uint64_t staged_id_ = 0;
-  std::unique_ptr<evolution::GaitController> running_;
+  std::unique_ptr<gait::GaitController> running_;
   std::uint64_t genome_id_ = 0;
   std::uint64_t seq_ = 0;
   sim::Actuation actuation_;  // the trial's command averaging and latency

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include <taugait/evolution/batch_evaluator.hpp>
-#include <taugait/evolution/gait_controller.hpp>
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/gait/gait_controller.hpp>
 #include <taugait/gait/score.hpp>
 #include <taugait/sim/trial.hpp>
 
@@ -24,10 +24,10 @@ struct GaitSetup {
 // (default: the built-in configs/, or $TAUGAIT_CONFIG_DIR).
 GaitSetup load_gait_setup(evolution::Method method, const std::string& config_dir = "");
 
-std::array<evolution::JointRange, evolution::kJoints> joint_ranges(const sim::RobotModel& model);
+std::array<JointRange, kJoints> joint_ranges(const sim::RobotModel& model);
 
 // The substrate controller a genome decodes into (InvalidInput for a malformed genome).
-evolution::GaitController make_controller(const evolution::Genome& genome, const GaitSetup& setup);
+GaitController make_controller(const evolution::Genome& genome, const GaitSetup& setup);
 
 // One trial of the genome's gait in a fresh simulated world.
 sim::TrialResult run_gait_trial(const evolution::Genome& genome, const GaitSetup& setup, bool record_signals = false);

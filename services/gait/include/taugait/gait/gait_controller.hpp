@@ -8,8 +8,11 @@
 #include <vector>
 
 #include <taugait/evolution/substrate_network.hpp>
+#include <taugait/robot/robot.hpp>
 
-namespace taugait::evolution {
+namespace taugait::gait {
+
+inline constexpr std::size_t kJoints = robot::kJointCount;
 
 struct JointRange {
   double lower = 0, upper = 0;  // rad
@@ -17,9 +20,9 @@ struct JointRange {
 
 class GaitController {
  public:
-  // The layout's cell roles ("joint 0".."joint 8", "sin", "cos") say which input and output
-  // carries what; a layout without every joint as an output is InvalidInput.
-  GaitController(const SubstrateSpec& spec, const SubstrateLayout& layout,
+  // The layout's cell roles (joint_roles.hpp) say which input and output carries what; a layout
+  // whose roles do not name every joint (check_joint_roles) is evolution::InvalidInput.
+  GaitController(const evolution::SubstrateSpec& spec, const evolution::SubstrateLayout& layout,
                  const std::array<JointRange, kJoints>& joints);
 
   // Joint targets (rad) for the next tick; tick n is at time n / tick_rate.
@@ -28,7 +31,7 @@ class GaitController {
   std::uint64_t tick() const { return tick_; }
 
  private:
-  SubstrateNetwork net_;
+  evolution::SubstrateNetwork net_;
   std::array<JointRange, kJoints> joints_;
   double omega_;                  // rad per tick
   bool oscillator_;               // false: the sin/cos cells carry a constant 1
@@ -40,4 +43,4 @@ class GaitController {
   std::uint64_t tick_ = 0;
 };
 
-}  // namespace taugait::evolution
+}  // namespace taugait::gait

@@ -1,14 +1,17 @@
-#include <taugait/evolution/gait_controller.hpp>
+#include <taugait/gait/gait_controller.hpp>
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include <taugait/evolution/errors.hpp>
+#include <taugait/gait/joint_roles.hpp>
 
-namespace taugait::evolution {
+namespace taugait::gait {
 
-GaitController::GaitController(const SubstrateSpec& spec, const SubstrateLayout& layout,
+using evolution::InvalidInput;
+
+GaitController::GaitController(const evolution::SubstrateSpec& spec, const evolution::SubstrateLayout& layout,
                                const std::array<JointRange, kJoints>& joints)
     : net_(spec, layout.squash_inputs),
       joints_(joints),
@@ -19,27 +22,11 @@ GaitController::GaitController(const SubstrateSpec& spec, const SubstrateLayout&
   if (layout.inputs.size() != spec.num_inputs || layout.outputs.size() != spec.num_outputs) {
     throw InvalidInput("gait controller: substrate and layout sizes differ");
   }
-  for (const auto& c : layout.inputs) {
-    if (c.role == "sin")
-      input_joint_.push_back(-1);
-    else if (c.role == "cos")
-      input_joint_.push_back(-2);
-    else if (joint_of_role(c.role) >= 0)
-      input_joint_.push_back(joint_of_role(c.role));
-    else
-      throw InvalidInput("substrate input cell role '" + c.role + "' is not 'joint N', 'sin' or 'cos'");
-  }
-  std::array<bool, kJoints> seen{};
-  for (std::size_t o = 0; o < layout.outputs.size(); ++o) {
-    const int j = joint_of_role(layout.outputs[o].role);
-    if (j < 0 || seen[j])
-      throw InvalidInput("substrate output cell role '" + layout.outputs[o].role + "' is not a new 'joint N'");
-    seen[j] = true;
-    output_of_joint_[j] = o;
-  }
-  for (std::size_t j = 0; j < kJoints; ++j) {
-    if (!seen[j]) throw InvalidInput("substrate has no output for joint " + std::to_string(j));
-  }
+  check_joint_roles(layout, kJoints, "gait controller: substrate");
+  for (const auto& c : layout.inputs)
+    input_joint_.push_back(c.role == "sin" ? -1 : c.role == "cos" ? -2 : joint_of_role(c.role, kJoints));
+  for (std::size_t o = 0; o < layout.outputs.size(); ++o)
+    output_of_joint_[static_cast<std::size_t>(joint_of_role(layout.outputs[o].role, kJoints))] = o;
   reset();
 }
 
@@ -66,4 +53,4 @@ const std::array<double, kJoints>& GaitController::step() {
   return targets_;
 }
 
-}  // namespace taugait::evolution
+}  // namespace taugait::gait
