@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include <taugait/errors/errors.hpp>
+#include <taugait/experiment/csv_table.hpp>
 #include <taugait/experiment/multiple_comparisons.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/experiment/study_comparison.hpp>
@@ -114,4 +115,21 @@ TEST(StudyComparison, MissingInputsAndNoSharedMethodAreNamed) {
   write(d / "analysis" / "runs.csv", "method,run,seed,champion_fitness\nhyperneat,1,1,ten\n");
   EXPECT_THAT([&] { compare_studies(a, d); },
               ThrowsMessage<taugait::BadInput>(HasSubstr("line 2: column 'champion_fitness' is not a number: 'ten'")));
+}
+
+TEST(CsvTable, ReadsEveryNumberTheStudiesWriteAndNamesACellThatIsNone) {
+  const fs::path f = fs::path(::testing::TempDir()) / "csv_table.csv";
+  // A best F of 1e-309 (a subnormal, which std::stod refuses), a NaN gait measure, a negative zero.
+  write(f, "method,run,best_fitness,phase_shift,mean\nhyperneat,1,1.088302026407983e-309,nan,-0\n");
+  const CsvTable t = read_csv_table(f, "method");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.labels[0], "hyperneat");
+  EXPECT_EQ(at(t.rows[0], "best_fitness", f), 1.088302026407983e-309);
+  EXPECT_TRUE(std::isnan(at(t.rows[0], "phase_shift", f)));
+  EXPECT_EQ(t.rows[0].count("method"), 0u);  // the label column is not a number column
+  write(f, "run,best_fitness\n1,1.5x\n");
+  EXPECT_THAT([&] { read_csv_table(f); },
+              ThrowsMessage<taugait::BadInput>(HasSubstr("line 2: column 'best_fitness' is not a number: '1.5x'")));
+  write(f, "run,best_fitness,species\n1,,2\n");
+  EXPECT_THAT([&] { read_csv_table(f); }, ThrowsMessage<taugait::BadInput>(HasSubstr("is not a number: ''")));
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <sstream>
 
 #include <taugait/config/input_file.hpp>
@@ -32,12 +33,14 @@ CsvTable read_csv_table(const std::filesystem::path& file, const std::string& la
         label = cell;
         continue;
       }
-      try {
-        row[header[col]] = std::stod(cell);
-      } catch (const std::exception&) {
+      // from_chars, not stod: stod throws on a subnormal (a fitness of 1e-309 is a number), and
+      // it would take "1.5x" for 1.5.
+      double v = 0;
+      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size())
         throw BadInput(
             fmt::format("'{}' line {}: column '{}' is not a number: '{}'", file.string(), line_no, header[col], cell));
-      }
+      row[header[col]] = v;
     }
     if (col != header.size()) {
       throw BadInput(
