@@ -10,7 +10,7 @@
 
 namespace taugait::experiment {
 
-CsvTable read_csv_table(const std::filesystem::path& file, const std::string& label_column) {
+CsvTable read_csv_table(const std::filesystem::path& file, const std::set<std::string>& text_columns) {
   std::istringstream in(config::read_input_file_or_throw<BadInput>(file, config::kMaxTableBytes, "table"));
   std::string line;
   std::vector<std::string> header;
@@ -24,13 +24,13 @@ CsvTable read_csv_table(const std::filesystem::path& file, const std::string& la
     ++line_no;
     if (line.empty()) continue;
     NumberRow row;
-    std::string label;
+    std::map<std::string, std::string> text;
     std::stringstream s(line);
     std::size_t col = 0;
     for (std::string cell; std::getline(s, cell, ','); ++col) {
       if (col >= header.size()) break;
-      if (!label_column.empty() && header[col] == label_column) {
-        label = cell;
+      if (text_columns.count(header[col])) {
+        text[header[col]] = cell;
         continue;
       }
       // from_chars, not stod: stod throws on a subnormal (a fitness of 1e-309 is a number), and
@@ -47,7 +47,7 @@ CsvTable read_csv_table(const std::filesystem::path& file, const std::string& la
           fmt::format("'{}' line {}: {} columns, the header has {}", file.string(), line_no, col, header.size()));
     }
     table.rows.push_back(std::move(row));
-    table.labels.push_back(std::move(label));
+    table.text.push_back(std::move(text));
   }
   return table;
 }

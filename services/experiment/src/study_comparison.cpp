@@ -23,31 +23,54 @@ namespace {
 
 struct Endpoint {
   const char* file;    // under the study directory
-  const char* column;  // the per-run value
+  const char* column;  // the per-run value's column (or its name, for a computed one)
   const char* what;
+  bool champions_only = false;                                   // robustness.csv: the champions' rows
+  double (*value)(const NumberRow&, const fs::path&) = nullptr;  // computed from the row, else `column`
 };
+
+// A robustness.csv row's mean F over its perturbations (columns f1, f2, ...).
+double mean_perturbed(const NumberRow& row, const fs::path& file) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (; row.count("f" + std::to_string(n + 1)); ++n) sum += row.at("f" + std::to_string(n + 1));
+  if (n == 0) throw BadInput("'" + file.string() + "' has no perturbation columns f1, f2, ...");
+  return sum / static_cast<double>(n);
+}
 
 // Every per-run endpoint a robust_top10 study reports, primary first.
 const Endpoint kEndpoints[] = {
     {"robustness/robust_top10.csv", "robust_share", "robust_top10: share of the final best 10 that are robust"},
     {"analysis/runs.csv", "champion_fitness", "champion's F"},
     {"robustness/secondary.csv", "champion_fine_fitness", "champion's F at 960 Hz"},
+    {"robustness/robustness.csv", "champion_perturbed_mean", "champion: mean F under the perturbations", true,
+     mean_perturbed},
+    {"robustness/robustness.csv", "kept_fraction", "champion: fraction of F kept", true},
     {"robustness/secondary.csv", "final_best", "best F, last generation"},
     {"robustness/secondary.csv", "last20_mean", "population mean F, last 20 generations"},
     {"robustness/secondary.csv", "sustained_share", "share of the final best 10 whose hips swing late"},
 };
 
-// Per method, the column's values in run order.
+// Per method, the endpoint's values in run order.
 std::map<std::string, std::vector<double>> per_method(const fs::path& study, const Endpoint& e) {
   const fs::path file = study / e.file;
   if (!fs::exists(file))
     throw BadInput(fmt::format("'{}' is missing: run `experiment {}` on '{}' first", file.string(),
                                std::string(e.file).rfind("analysis", 0) == 0 ? "analyze" : "robustness",
                                study.string()));
-  const CsvTable t = read_csv_table(file, "method");
+  const CsvTable t = read_csv_table(file, {"method", "kind"});
   std::map<std::string, std::map<double, double>> by_run;
-  for (std::size_t i = 0; i < t.rows.size(); ++i)
-    by_run[t.labels[i]][at(t.rows[i], "run", file)] = at(t.rows[i], e.column, file);
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    if (e.champions_only) {
+      const auto kind = t.text[i].find("kind");
+      if (kind == t.text[i].end()) throw BadInput("'" + file.string() + "' has no column 'kind'");
+      if (kind->second != "champion") continue;
+    }
+    const auto method = t.text[i].find("method");
+    if (method == t.text[i].end()) throw BadInput("'" + file.string() + "' has no column 'method'");
+    by_run[method->second][at(t.rows[i], "run", file)] =
+        e.value ? e.value(t.rows[i], file) : at(t.rows[i], e.column, file);
+  }
   std::map<std::string, std::vector<double>> out;
   for (const auto& [method, runs] : by_run)
     for (const auto& [run, v] : runs) out[method].push_back(v);

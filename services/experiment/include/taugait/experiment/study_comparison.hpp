@@ -28,7 +28,7 @@ struct StudyComparison {
   std::vector<ComparedEndpoint> rows;  // per method both studies ran, per endpoint
 };
 
-// Reads both studies' robustness/robust_top10.csv, robustness/secondary.csv and
+// Reads both studies' robustness/{robust_top10,secondary,robustness}.csv and
 // analysis/runs.csv (written by `experiment robustness` and `experiment analyze`). BadInput names
 // a missing file or column, and two studies that share no method.
 StudyComparison compare_studies(const std::filesystem::path& a, const std::filesystem::path& b);
