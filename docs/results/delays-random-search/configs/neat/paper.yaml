@@ -1,0 +1,37 @@
+# Written by `taugait experiment` for the experiment 'delays-random-search': neat/paper.yaml with these keys changed: selection.
+population_size: 100
+generations: 100
+mutation_only_fraction: 0.25
+interspecies_mating: 0.001
+add_node_small: 0.0008
+add_node_large: 0.0006
+add_connection_small: 0.0008
+add_connection_large: 0.0006
+large_genome_connections: 10
+weight_mutation_genome_rate: 1.0
+weight_mutation_connection_rate: 0.3
+activation_mutation_rate: 0.1
+excess_coefficient: 1.0
+disjoint_coefficient: 1.0
+weight_coefficient: 0.4
+distance_weights: sum
+distance_small_genome: 11
+compatibility_threshold: 6.0
+target_species: 0
+selection: random_search
+survival_threshold: 0.2
+species_elitism: 1
+elitism_min_species_size: 6
+stagnation_generations: 15
+crossover_rule: fitter
+crossover_weight_mutation: true
+disabled_gene_inherit_disabled: 0.75
+weight_mutation: gaussian
+perturb_power: 0.5
+reset_rate: 0.1
+weight_limit: 8.0
+init_range: 1.0
+activations: [gaussian, sigmoid, sine, cosine, identity]
+activation_scope: all
+input_activation: sigmoid
+output_activation: sigmoid
