@@ -85,5 +85,5 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS taugait RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/taugait/configs)
-install(PROGRAMS scripts/plot_run.py scripts/plot_study.py scripts/isolated
+install(PROGRAMS scripts/plot_run.py scripts/plot_study.py scripts/plot_comparison.py scripts/isolated
         DESTINATION ${CMAKE_INSTALL_DATADIR}/taugait/scripts)

@@ -107,6 +107,14 @@ TEST(StudyComparison, SharedMethodsPerEndpointInRunOrderWithHolmOverEveryTesting
   EXPECT_EQ(header, "method,endpoint,runs_a,runs_b,mean_a,mean_b,p,holm_p,cliffs_delta");
   EXPECT_THAT(first, ::testing::StartsWith("tau-hyperneat,robust_share,3,4,0.1"));
   EXPECT_THAT(first, ::testing::EndsWith(",-1"));  // every baseline run below every reference run
+  std::ifstream runs(a / "comparison" / "reference_runs.csv");
+  std::string line;
+  std::getline(runs, line);
+  EXPECT_EQ(line, "endpoint,method,study,value");
+  std::size_t n = 0;
+  for (; std::getline(runs, line); ++n) {
+  }
+  EXPECT_EQ(n, 16u * (3 + 4));  // every row, each baseline run and each reference run
 }
 
 TEST(StudyComparison, MissingInputsAndNoSharedMethodAreNamed) {

@@ -516,7 +516,12 @@ void add_compare_command(CLI::App* e, int& status) {
   c->add_option("first", *a, "Study directory (the report goes under it)")->required()->check(CLI::ExistingDirectory);
   c->add_option("second", *b, "Study directory to compare it with")->required()->check(CLI::ExistingDirectory);
   c->callback([&, a, b] {
-    std::cout << "comparison: " << ex::write_study_comparison(ex::compare_studies(*a, *b)).string() << "\n";
+    const ex::StudyComparison comparison = ex::compare_studies(*a, *b);
+    const fs::path report = ex::write_study_comparison(comparison);
+    const fs::path runs = report.parent_path() / (comparison.b.name + "_runs.csv");
+    const bool drawn =
+        evolution_service::run_plot_script("plot_comparison.py", runs, report.parent_path() / "plot.log");
+    std::cout << "comparison: " << report.string() << (drawn ? " (figure beside it)" : "") << "\n";
     status = 0;
   });
 }

@@ -117,6 +117,14 @@ fs::path write_study_comparison(const StudyComparison& c) {
                        mean(r.b), r.p, r.holm, r.a.empty() || r.b.empty() ? std::nan("") : cliffs_delta(r.a, r.b));
   }
   evolution::write_file_atomically(dir / (c.b.name + ".csv"), csv.str());
+  // Every run's value, for the figure (scripts/plot_comparison.py).
+  std::ostringstream runs;
+  runs << "endpoint,method,study,value\n";
+  for (const auto& r : c.rows) {
+    for (const auto& [study, values] : {std::pair(&c.a.name, &r.a), std::pair(&c.b.name, &r.b)})
+      for (double v : *values) runs << fmt::format("{},{},{},{}\n", r.endpoint, r.method, *study, v);
+  }
+  evolution::write_file_atomically(dir / (c.b.name + "_runs.csv"), runs.str());
 
   std::ostringstream md;
   md << fmt::format("# `{}` against `{}` (exploratory)\n\n", c.a.name, c.b.name);

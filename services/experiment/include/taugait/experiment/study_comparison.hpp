@@ -32,7 +32,7 @@ struct StudyComparison {
 // analysis/runs.csv (written by `experiment robustness` and `experiment analyze`). BadInput names
 // a missing file or column, and two studies that share no method.
 StudyComparison compare_studies(const std::filesystem::path& a, const std::filesystem::path& b);
-// <a>/comparison/<b's name>.{md,csv}; returns the .md.
+// <a>/comparison/<b's name>.{md,csv} and <b's name>_runs.csv (every run's value); returns the .md.
 std::filesystem::path write_study_comparison(const StudyComparison& c);
 
 }  // namespace taugait::experiment
