@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   taugait::hardware::VirtualXBus bus(taugait::robot::servo_model("XM430-W350"), {0, 1, 2, 3});
   for (std::size_t at = 0; at + 3 <= stream.size();) {
-    const std::uint8_t id = stream[at] % 5 == 4 ? p2::kBroadcastId : stream[at] % 5;
+    const auto id = static_cast<std::uint8_t>(stream[at] % 5 == 4 ? p2::kBroadcastId : stream[at] % 5);
     const auto inst = static_cast<p2::Instruction>(stream[at + 1]);
     const std::size_t n = std::min<std::size_t>(stream[at + 2] % 32, stream.size() - at - 3);
     const auto params = stream.subspan(at + 3, n);
