@@ -505,6 +505,12 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     EXPECT_NE(
         secondary.find("method,run,last20_mean,final_best,champion_fine_fitness,sustained_share,last20_species\n"),
         std::string::npos);
+  } else if (name == "paper-tau-zero") {
+    // Three arms, tau-zero first (the reference of its pre-registered comparisons), and the report
+    // says that it compares the first two only.
+    for (const char* run : {"tau-zero-1", "tau-hyperneat-1", "hyperneat-1"})
+      EXPECT_TRUE(fs::exists(d / run / "champion.genome.yaml")) << run;
+    EXPECT_NE(report.find("**This study has 3 arms (tau-zero, tau-hyperneat, hyperneat)"), std::string::npos) << report;
   } else if (name == "paper-code") {
     EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
               std::string::npos);
@@ -515,7 +521,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
 INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
                          ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "free-rhythm-tau-fixed", "uncapped",
                                            "tau-zero", "speciation-control", "paper-code", "delays",
-                                           "delays-random-search"),
+                                           "delays-random-search", "paper-tau-zero"),
                          [](const auto& variant) {
                            std::string n = variant.param;
                            std::replace(n.begin(), n.end(), '-', '_');
