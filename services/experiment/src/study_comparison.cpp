@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 #include <sstream>
 
 #include <taugait/errors/errors.hpp>
@@ -51,14 +52,31 @@ const Endpoint kEndpoints[] = {
     {"robustness/secondary.csv", "sustained_share", "share of the final best 10 whose hips swing late"},
 };
 
+// A study's tables, each read once however many endpoints it holds.
+class StudyTables {
+ public:
+  explicit StudyTables(fs::path study) : study_(std::move(study)) {}
+  const CsvTable& get(const char* name) {
+    auto it = tables_.find(name);
+    if (it != tables_.end()) return it->second;
+    const fs::path file = study_ / name;
+    if (!fs::exists(file))
+      throw BadInput(fmt::format("'{}' is missing: run `experiment {}` on '{}' first", file.string(),
+                                 std::string(name).rfind("analysis", 0) == 0 ? "analyze" : "robustness",
+                                 study_.string()));
+    return tables_.emplace(name, read_csv_table(file, {"method", "kind"})).first->second;
+  }
+  const fs::path& dir() const { return study_; }
+
+ private:
+  fs::path study_;
+  std::map<std::string, CsvTable> tables_;
+};
+
 // Per method, the endpoint's values in run order.
-std::map<std::string, std::vector<double>> per_method(const fs::path& study, const Endpoint& e) {
-  const fs::path file = study / e.file;
-  if (!fs::exists(file))
-    throw BadInput(fmt::format("'{}' is missing: run `experiment {}` on '{}' first", file.string(),
-                               std::string(e.file).rfind("analysis", 0) == 0 ? "analyze" : "robustness",
-                               study.string()));
-  const CsvTable t = read_csv_table(file, {"method", "kind"});
+std::map<std::string, std::vector<double>> per_method(StudyTables& study, const Endpoint& e) {
+  const fs::path file = study.dir() / e.file;
+  const CsvTable& t = study.get(e.file);
   std::map<std::string, std::map<double, double>> by_run;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     if (e.champions_only) {
@@ -88,8 +106,9 @@ StudyComparison compare_studies(const fs::path& a, const fs::path& b) {
     if (std::find(c.b.methods.begin(), c.b.methods.end(), m) != c.b.methods.end()) shared.push_back(m);
   if (shared.empty())
     throw BadInput(fmt::format("'{}' and '{}' share no method: nothing to compare", a.string(), b.string()));
+  StudyTables ta(a), tb(b);
   for (const Endpoint& e : kEndpoints) {
-    const auto va = per_method(a, e), vb = per_method(b, e);
+    const auto va = per_method(ta, e), vb = per_method(tb, e);
     for (const auto& m : shared) {
       ComparedEndpoint row;
       row.endpoint = e.column, row.what = e.what, row.method = m;
