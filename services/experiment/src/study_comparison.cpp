@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
