@@ -459,7 +459,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
         << report;
   } else if (name == "delays") {
     // Five arms: every one ran, the leaky arm without delays, and the report says it compares
-    // only the first two and names the pre-registered primary endpoint.
+    // only the first two, names the pre-registered primary endpoint and where its analysis is.
     for (const char* run : {"tau-hyperneat-1", "hyperneat-1", "tau-zero-1", "tau-fixed-1", "hyperneat-leaky-1"})
       EXPECT_TRUE(fs::exists(d / run / "champion.genome.yaml")) << run;
     std::istringstream links(read_text(d / "analysis" / "champion_links.csv"));
@@ -471,6 +471,8 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     }
     EXPECT_GT(leaky_links, 0u);
     EXPECT_NE(report.find("**This study has 5 arms"), std::string::npos) << report;
+    EXPECT_NE(report.find("that is the robustness report (`experiment robustness`)"), std::string::npos) << report;
+    EXPECT_EQ(report.find("## The arms compared"), std::string::npos) << report;
     EXPECT_NE(report.find("keep F ≥ 5 in ≥ 90 of 100 perturbations"), std::string::npos) << report;
     EXPECT_EQ(report.find("**primary endpoint**"), std::string::npos) << report;
     EXPECT_NE(report.find("**HyperNEAT's CPPNs on a substrate of leaky-integrator nodes (time constant 5 ticks)"),
@@ -506,11 +508,19 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
         secondary.find("method,run,last20_mean,final_best,champion_fine_fitness,sustained_share,last20_species\n"),
         std::string::npos);
   } else if (name == "paper-tau-zero") {
-    // Three arms, tau-zero first (the reference of its pre-registered comparisons), and the report
-    // says that it compares the first two only.
+    // Three arms, tau-zero first: the report's primary analysis is tau-zero against each other arm
+    // under one Holm (the pre-registered comparisons), tau-HyperNEAT vs HyperNEAT secondary.
     for (const char* run : {"tau-zero-1", "tau-hyperneat-1", "hyperneat-1"})
       EXPECT_TRUE(fs::exists(d / run / "champion.genome.yaml")) << run;
-    EXPECT_NE(report.find("**This study has 3 arms (tau-zero, tau-hyperneat, hyperneat)"), std::string::npos) << report;
+    EXPECT_NE(report.find("**This study has 3 arms (tau-zero, tau-hyperneat, hyperneat).**"), std::string::npos)
+        << report;
+    EXPECT_NE(report.find("## The arms compared"), std::string::npos) << report;
+    EXPECT_NE(report.find("Holm over these 2 comparisons"), std::string::npos) << report;
+    EXPECT_NE(report.find("| τ-zero vs τ-HyperNEAT | primary |"), std::string::npos) << report;
+    EXPECT_NE(report.find("| τ-zero vs HyperNEAT | primary |"), std::string::npos) << report;
+    EXPECT_NE(report.find("| τ-HyperNEAT vs HyperNEAT | secondary |"), std::string::npos) << report;
+    const std::string arms = read_text(d / "analysis" / "arm_comparisons.csv");
+    EXPECT_EQ(std::count(arms.begin(), arms.end(), '\n'), 4) << arms;  // header + three comparisons
   } else if (name == "paper-code") {
     EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
               std::string::npos);

@@ -16,6 +16,13 @@ double of_gait(const Coordination& c, double value) {
 
 }  // namespace
 
+std::vector<double> method_values(const StudyAnalysis& a, const std::string& method, const RunMeasure& m) {
+  std::vector<double> v;
+  for (const auto& r : a.runs)
+    if (r.run.method == method && !std::isnan(m(r))) v.push_back(m(r));
+  return v;
+}
+
 double champion_hips_phase_shift(const RunAnalysis& run) {
   return of_gait(run.champion.proximal, run.champion.proximal.phase_shift());
 }

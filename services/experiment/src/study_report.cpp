@@ -16,6 +16,7 @@
 #include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/experiment/arm_comparisons.hpp>
 #include <taugait/experiment/effect_size.hpp>
 #include <taugait/experiment/multiple_comparisons.hpp>
 #include <taugait/experiment/paper_claims.hpp>
@@ -56,15 +57,6 @@ StudyTiming read_timing_file(const fs::path& dir) {
 }
 
 namespace {
-
-// One value per run of `method`; a run whose measure is undefined (NaN, e.g. the gait of a robot
-// that stands still) takes no part.
-std::vector<double> values(const StudyAnalysis& a, const std::string& method, const RunMeasure& m) {
-  std::vector<double> v;
-  for (const auto& r : a.runs)
-    if (r.run.method == method && !std::isnan(m(r))) v.push_back(m(r));
-  return v;
-}
 
 std::size_t runs_of(const StudyAnalysis& a, const std::string& method) {
   return static_cast<std::size_t>(
@@ -135,12 +127,22 @@ struct Report {
 
 void write_title(Report& r) {
   const auto& p = r.p;
-  r.md << "# Study `" << p.name << "`: " << r.LH << " vs " << r.LT << " gait learning on the Quadratot\n\n";
+  std::vector<std::string> arms;
+  for (const auto& m : p.methods) arms.push_back(label(m));
+  r.md << "# Study `" << p.name << "`: " << fmt::format("{}", fmt::join(arms, " vs "))
+       << " gait learning on the Quadratot\n\n";
   if (!p.description.empty()) r.md << "**Experiment:** " << p.description << ".\n\n";
-  if (p.methods.size() > 2)
+  if (p.methods.size() > 2 && r.robust_primary)
     r.md << fmt::format(
         "**This study has {} arms ({}); this report compares the first two only, and none of its tests is the "
-        "study's pre-registered analysis**, which its own pre-registration file names.\n\n",
+        "study's primary analysis**: that is the robustness report (`experiment robustness`), which compares the "
+        "first arm with each other arm.\n\n",
+        p.methods.size(), fmt::join(p.methods, ", "));
+  else if (p.methods.size() > 2)
+    r.md << fmt::format(
+        "**This study has {} arms ({}).** Its primary analysis, the first arm against each other arm under one "
+        "Holm family, is the section *The arms compared*; the claims table compares the first two arms "
+        "only.\n\n",
         p.methods.size(), fmt::join(p.methods, ", "));
   r.md << (p.name == "paper" ? "Reproduces" : "A variant of")
        << " section 4 of Silva, Sigel and Escobar, *Time delays in a HyperNEAT network to improve gait "
@@ -238,10 +240,10 @@ std::optional<ClaimRow> claim_row(const Report& r, const PaperClaim& c) {
   if (c.columns == PaperClaim::Columns::tau_only) {
     if (std::count(r.p.methods.begin(), r.p.methods.end(), "tau-hyperneat") == 0) return std::nullopt;
     // In the column of whichever compared method is τ-HyperNEAT.
-    const std::string cell = mean_std(values(r.a, "tau-hyperneat", c.measure), c.format) + c.unit;
+    const std::string cell = mean_std(method_values(r.a, "tau-hyperneat", c.measure), c.format) + c.unit;
     return r.H == "tau-hyperneat" ? ClaimRow{claim, c.paper, cell, "–"} : ClaimRow{claim, c.paper, "–", cell};
   }
-  const auto h = values(r.a, r.H, c.measure), t = values(r.a, r.T, c.measure);
+  const auto h = method_values(r.a, r.H, c.measure), t = method_values(r.a, r.T, c.measure);
   // Runs without the measure (no gait, no final population) are said, not silently dropped.
   std::string label = claim;
   if (c.eligible) {
@@ -264,6 +266,19 @@ std::optional<ClaimRow> claim_row(const Report& r, const PaperClaim& c) {
   return row;
 }
 
+// The claim row that is the primary endpoint, when this report tests it (a robust_top10 study's
+// primary endpoint is the robustness report's).
+std::optional<PaperClaim> primary_claim(const StudyPlan& p) {
+  for (PaperClaim& c : paper_claims(p))
+    if (!c.primary_when.empty() && c.primary_when == p.primary_endpoint) return std::move(c);
+  return std::nullopt;
+}
+
+// A study of more than two arms whose primary analysis is in this report (The arms compared).
+bool arms_compared_here(const Report& r) {
+  return r.p.methods.size() > 2 && primary_claim(r.p).has_value();
+}
+
 void write_claims(Report& r) {
   r.md << "## The paper's claims vs this study\n\n";
   r.md << fmt::format(
@@ -283,12 +298,22 @@ void write_claims(Report& r) {
   std::vector<double> row_p;
   std::vector<bool> row_primary;
   for (const auto& row : rows) row_p.push_back(row.p), row_primary.push_back(row.primary);
-  const std::vector<double> holm = holm_adjusted_secondary(row_p, row_primary);
+  std::vector<double> holm = holm_adjusted_secondary(row_p, row_primary);
   const auto secondary_tests = std::count_if(holm.begin(), holm.end(), [](double x) { return !std::isnan(x); });
+  // With more arms the primary row is the first of the primary family (The arms compared), and
+  // its Holm p is that family's.
+  if (arms_compared_here(r)) {
+    const double family_holm = compare_arms(r.a, primary_claim(r.p)->measure).front().holm;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].primary) holm[i] = family_holm;
+  }
   r.md << fmt::format(
-      "The primary endpoint's p stands alone. The other rows are secondary: beside each of their p is its Holm "
+      "{} The other rows are secondary: beside each of their p is its Holm "
       "adjustment over the {} secondary tests of this table (family-wise error rate α = 0.05; the rows share runs, "
       "which Holm allows). A secondary row is evidence of a difference only if its Holm p is below 0.05.\n\n",
+      arms_compared_here(r) ? "The primary endpoint's row is the first of the primary comparisons in *The arms "
+                              "compared*; beside its p is its Holm p over that family."
+                            : "The primary endpoint's p stands alone.",
       secondary_tests);
   r.md << fmt::format("| claim | paper | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|---|\n",
                       r.LH, r.LT, r.SH, r.ST);
@@ -300,8 +325,8 @@ void write_claims(Report& r) {
 // Species counts judged by the rank test and Cliff's delta, not by whether the ranges touch: one
 // outlying run makes ranges overlap while nearly every pair of runs is still ordered one way.
 void write_speciation_confound(Report& r) {
-  const auto hs = values(r.a, r.H, [](const RunAnalysis& run) { return run.last20_species; });
-  const auto ts = values(r.a, r.T, [](const RunAnalysis& run) { return run.last20_species; });
+  const auto hs = method_values(r.a, r.H, [](const RunAnalysis& run) { return run.last20_species; });
+  const auto ts = method_values(r.a, r.T, [](const RunAnalysis& run) { return run.last20_species; });
   if (hs.empty() || ts.empty() || r.H == r.T) return;
   const Summary h = summarize(hs), t = summarize(ts);
   // A confound when the difference is both significant and large (|delta| >= 0.474, Romano et
@@ -320,6 +345,14 @@ void write_speciation_confound(Report& r) {
                    "the two.\n"
                  : "The difference is small or not significant (|δ| < 0.47 or p ≥ 0.05): speciation is not a large "
                    "confound here.\n");
+}
+
+// The first arm against each other arm (the primary family), when there are more than two.
+void write_arms_compared(Report& r) {
+  if (!arms_compared_here(r)) return;
+  const PaperClaim c = *primary_claim(r.p);
+  r.md << arm_comparisons_section(r.a, c.measure, c.claim);
+  write_arm_comparisons_csv(r.dir / "analysis" / "arm_comparisons.csv", compare_arms(r.a, c.measure));
 }
 
 void write_each_run(Report& r) {
@@ -462,7 +495,7 @@ void write_coordination_table(Report& r) {
 // The hips' phase shift of the two methods' champions, tested (the paper's by-eye impression).
 void write_coordination_test(Report& r) {
   const RunMeasure hips = champion_hips_phase_shift;
-  const auto h = values(r.a, r.H, hips), t = values(r.a, r.T, hips);
+  const auto h = method_values(r.a, r.H, hips), t = method_values(r.a, r.T, hips);
   if (h.size() < runs_of(r.a, r.H) || t.size() < runs_of(r.a, r.T))
     r.md << fmt::format(
         "\nChampions with fewer than two hips swinging at least 1 mrad at a common frequency have no gait to measure "
@@ -592,6 +625,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   write_provenance(r);
   write_wall_time(r, timing);
   write_claims(r);
+  write_arms_compared(r);
   write_each_run(r);
   write_figures(r);
   write_gaits(r);

@@ -15,6 +15,9 @@ namespace taugait::experiment {
 // One value per run; NaN when the run has none (e.g. the gait of a robot that stands still).
 using RunMeasure = std::function<double(const RunAnalysis&)>;
 
+// One value per finished run of `method`, in run order; a run whose measure is NaN takes no part.
+std::vector<double> method_values(const StudyAnalysis& analysis, const std::string& method, const RunMeasure& measure);
+
 // The champion's hips' phase shift 1 - R, or NaN when fewer than two hips move (no gait).
 double champion_hips_phase_shift(const RunAnalysis& run);
 
