@@ -188,9 +188,13 @@ TEST(Security, NoJointValueCrossesTheWireInTheClear) {
                                             "-r",
                                             "100",
                                             "-n",
-                                            "500"};
+                                            "500",
+                                            "--wait-readers",
+                                            "1"};
     Process sim(secure ? secured("", sim_args, "loopback-udp") : plain(sim_args, "loopback-udp"));
     EXPECT_TRUE(wait_for_err(sim, "taugait sim up", 30s)) << sim.err();
+    // The writer waits for the simulator's reader: with none matched yet, nothing goes on the wire
+    // and the plaintext witness would find no marker (seen once under full load).
     Process pub(secure ? secured("controller", pub_args, "loopback-udp") : plain(pub_args, "loopback-udp"));
     EXPECT_EQ(pub.wait(30s).value_or(-1), 0) << pub.err();
     // The commands did reach the simulator (so an absent marker means encrypted, not unsent).
