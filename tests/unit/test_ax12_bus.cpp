@@ -8,6 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -15,6 +17,8 @@
 #include <taugait/hardware/ax12_bus.hpp>
 #include <taugait/hardware/emulator.hpp>
 #include <taugait/hardware/servo_robot.hpp>
+
+#include "../support/waiting.hpp"
 
 using namespace taugait::hardware;
 namespace a = ax12_address;
@@ -66,7 +70,12 @@ TEST(Ax12Bus, SyncWriteMovesAllServos) {
   }
   rig.bus.sync_write(a::torque_enable, 1, torque);
   rig.bus.sync_write(a::goal_position, 4, goals);  // goal + moving speed 0 (full speed)
-  std::this_thread::sleep_for(400ms);              // 112 units at 59 rpm take ~20 ms
+  // 112 units at 59 rpm take ~20 ms of the emulator's real time; a loaded machine takes longer.
+  const auto at_goal = [&](std::uint8_t id) {
+    const auto pos = rig.bus.read(id, a::present_position, 2);
+    return pos && std::abs(((*pos)[0] | ((*pos)[1] << 8)) - (400 + 20 * id)) <= 1;
+  };
+  taugait::test::wait_for([&] { return std::all_of(std::begin(kIds), std::end(kIds), at_goal); }, 5000ms);
   for (auto id : kIds) {
     const auto pos = rig.bus.read(id, a::present_position, 2);
     ASSERT_TRUE(pos) << int(id);

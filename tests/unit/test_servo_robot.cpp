@@ -12,6 +12,8 @@
 #include <taugait/hardware/servo_robot.hpp>
 #include <taugait/robot/ax12_units.hpp>
 
+#include "../support/waiting.hpp"
+
 using namespace taugait::hardware;
 namespace robot = taugait::robot;
 namespace flags = taugait::robot::flags;
@@ -196,7 +198,10 @@ TEST(Supervisor, AnOverheatingServoGoesLimpAndTheOthersCrouchAndIgnoreCommands) 
     s.set_temperature(68);  // above max_temperature 65, below the servo's own 70
     return 0;
   });
-  std::this_thread::sleep_for(20ms);  // the emulator publishes it
+  // The emulator's dynamics step publishes it in the control table, in real time.
+  ASSERT_TRUE(taugait::test::wait_for(
+      [&] { return rig.servo(5, [](VirtualServo& v) { return v.read(a::present_temperature, 1)->front(); }) == 68; },
+      5000ms));
   clock.t += 25ms;
   auto s = sup.cycle(clock.t, cmd, clock.t);
   EXPECT_EQ(sup.mode(), BusSupervisor::Mode::alarm);
@@ -214,9 +219,11 @@ TEST(Supervisor, AnOverheatingServoGoesLimpAndTheOthersCrouchAndIgnoreCommands) 
     clock.t += 25ms;
     s = sup.cycle(clock.t, cmd, clock.t);
   }
-  std::this_thread::sleep_for(200ms);
+  // A sync write has no reply: the emulator may still be reading the last one.
   const unsigned crouch0 = static_cast<unsigned>(robot.units_of(0, 0.5));
-  EXPECT_EQ(rig.servo(0, [](VirtualServo& v) { return v.word(a::goal_position); }), crouch0);
+  const auto goal0 = [&] { return rig.servo(0, [](VirtualServo& v) { return v.word(a::goal_position); }); };
+  taugait::test::wait_for([&] { return goal0() == crouch0; }, 5000ms);
+  EXPECT_EQ(goal0(), crouch0);
   EXPECT_TRUE(s.error_flags[5] & flags::overheat);
   EXPECT_TRUE(s.error_flags[5] & flags::torque_off);
   EXPECT_TRUE(s.error_flags[0] & flags::safety_hold);

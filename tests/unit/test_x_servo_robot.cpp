@@ -9,6 +9,8 @@
 #include <taugait/hardware/emulator.hpp>
 #include <taugait/hardware/servo_robot.hpp>
 
+#include "../support/waiting.hpp"
+
 using namespace taugait::hardware;
 namespace robot = taugait::robot;
 namespace flags = taugait::robot::flags;
@@ -160,7 +162,8 @@ TEST(XRunning, HeatIsAnAlarmAndTheSupervisorCrouchesTheOthers) {
     s.set_temperature(80);  // above the servo's own 72 deg C limit: it latches overheating and lets go
     return 0;
   });
-  std::this_thread::sleep_for(20ms);  // the emulator's dynamics notice it
+  // The emulator's dynamics step latches it (hardware error status, register 70), in real time.
+  ASSERT_TRUE(taugait::test::wait_for([&] { return (rig.reg(8, 70, 1) & x_error::overheating) != 0; }, 5000ms));
   clock.t += 25ms;
   const auto s = sup.cycle(clock.t, t, clock.t);
   ASSERT_EQ(sup.mode(), BusSupervisor::Mode::alarm);
