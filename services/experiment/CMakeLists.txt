@@ -6,8 +6,9 @@ add_library(taugait_experiment src/study.cpp src/coordination.cpp src/rank_sum_t
                                src/experiment_definition.cpp src/paper_claims.cpp src/report_cells.cpp src/robustness.cpp
                                src/study_scheduler.cpp src/multiple_comparisons.cpp src/delay_ablation.cpp
                                src/progress_format.cpp src/study_progress.cpp src/csv_table.cpp
-                               src/study_comparison.cpp src/arm_comparisons.cpp)
+                               src/study_comparison.cpp src/arm_comparisons.cpp
+                               src/transfer_study.cpp)
 target_include_directories(taugait_experiment PUBLIC include)
 target_link_libraries(taugait_experiment
-  PUBLIC taugait_evolution taugait_robot yaml-cpp
-  PRIVATE taugait_gait taugait_sim taugait_config taugait_process fmt::fmt spdlog::spdlog taugait_warnings)
+  PUBLIC taugait_evolution taugait_robot taugait_gait yaml-cpp
+  PRIVATE taugait_sim taugait_config taugait_process fmt::fmt spdlog::spdlog taugait_warnings)

@@ -11,6 +11,7 @@
 #include <taugait/dds/participant.hpp>
 
 #include "process.hpp"
+#include "waiting.hpp"
 
 namespace msg = taugait::msg;
 namespace tdds = taugait::dds;
@@ -150,8 +151,7 @@ TEST(SimNode, RealtimePublishesAt160HzAndFollowsCommands) {
   }
   while (peer.states.take(s)) {
   }
-  std::this_thread::sleep_for(50ms);
-  ASSERT_TRUE(peer.states.take(s) || (std::this_thread::sleep_for(50ms), peer.states.take(s)));
+  ASSERT_TRUE(taugait::test::wait_for([&] { return peer.states.take(s); }, 2000ms));  // a state after the drain
   EXPECT_NEAR(s.position()[0], 0.5, 0.05);
   EXPECT_GE(s.command_seq(), 45u);
   EXPECT_NEAR(s.position()[2], 0.0, 0.05);  // other joints hold zero

@@ -2,11 +2,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/errors.hpp>
-#include <taugait/experiment/transfer.hpp>
+#include <taugait/experiment/transfer_study.hpp>
 
 using namespace taugait::experiment;
 
@@ -70,4 +74,108 @@ TEST(Transfer, TheSignalsFileIsReadAndABadOneNamed) {
   EXPECT_THAT([&] { read_signals_csv(path); },
               ThrowsMessage<taugait::evolution::InvalidInput>(
                   HasSubstr(path + ":5: 3 cells, the header has 22: no value for 'position_upper_left_hip'")));
+}
+
+// The study-level core with a fake rig: which runs it replays, in which order, what it compares,
+// when it stops, and the files it writes.
+namespace {
+
+struct FakeRig : TransferRig {
+  std::vector<std::string> calls;
+  TransferReplay in_simulator(const StudyRun& run) override {
+    calls.push_back("sim " + run.id());
+    return {score(run.index, 2.0), constant(200, 0.25, 0.25)};
+  }
+  TransferReplay through_bridge(const StudyRun& run) override {
+    calls.push_back("bridge " + run.id());
+    return {score(0, 1.5), constant(150, 0.25, 0.125)};  // lags by 0.125 rad, and is shorter
+  }
+  static taugait::gait::Score score(double f, double fm) {
+    taugait::gait::Score s;
+    s.fitness = f, s.fitness_distance = f + 1, s.fitness_frequency = fm;
+    return s;
+  }
+};
+
+// A study directory whose runs `with_champion` hold a champion file (the fake rig reads nothing).
+std::filesystem::path study(const std::string& name, const std::vector<std::string>& with_champion, StudyPlan& plan) {
+  auto dir = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  plan.methods = {"hyperneat", "tau-hyperneat"};
+  plan.runs = 2;
+  for (const auto& id : with_champion) {
+    std::filesystem::create_directories(dir / id);
+    std::ofstream(dir / id / "champion.genome.yaml") << "placeholder\n";
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(TransferStudy, ReplaysEachChampionInTheSimulatorThenThroughTheBridgeAndCompares) {
+  StudyPlan plan;
+  const auto dir = study("transfer_core", {"tau-hyperneat-2", "hyperneat-1"}, plan);
+  FakeRig rig;
+  std::ostringstream progress;
+  const TransferOutcome done = run_transfer(plan, dir, rig, {}, nullptr, progress);
+  EXPECT_EQ(rig.calls, (std::vector<std::string>{"sim hyperneat-1", "bridge hyperneat-1", "sim tau-hyperneat-2",
+                                                 "bridge tau-hyperneat-2"}));
+  ASSERT_EQ(done.rows.size(), 2u);
+  EXPECT_FALSE(done.interrupted);
+  const TransferRow& r = done.rows[1];
+  EXPECT_EQ(r.run, "tau-hyperneat-2");
+  EXPECT_EQ(r.sim_f, 2);
+  EXPECT_EQ(r.sim_fd, 3);
+  EXPECT_EQ(r.sim_fm, 2.0);
+  EXPECT_EQ(r.servo_fm, 1.5);
+  EXPECT_EQ(r.comparison.ticks, 150u);  // up to the shorter
+  EXPECT_DOUBLE_EQ(r.comparison.position_rms, 0.125);
+  EXPECT_DOUBLE_EQ(r.comparison.command_rms, 0);
+  EXPECT_DOUBLE_EQ(r.comparison.servo_tracking_rms, 0.125);
+  EXPECT_NE(progress.str().find("transfer: tau-hyperneat-2 in the simulator, through the bridge: F_m 2.00 / 1.50"),
+            std::string::npos)
+      << progress.str();
+
+  write_transfer_files(dir / "out", "transfer_core", done.rows, {{}, 4, "the/study"});
+  std::ifstream csv(dir / "out" / "transfer.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 18) << header;  // 10 columns + 9 joints
+  std::getline(csv, row);
+  EXPECT_EQ(row.rfind("hyperneat-1,1,2,2,1.5,150,0.125,0,0,0.125,0.125,", 0), 0u) << row;
+  std::ifstream md_in(dir / "out" / "transfer.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), {});
+  EXPECT_NE(md.find("`taugait experiment transfer the/study --latency-ms 4`"), std::string::npos) << md;
+  EXPECT_NE(md.find("| tau-hyperneat-2 | 2.000 | 3.000 | 2.000 | 1.500 | 0.125 | 0.000 | 0.000 | 0.125 |"),
+            std::string::npos)
+      << md;
+}
+
+TEST(TransferStudy, OnlyTheRunsAskedForAndItStopsWhenAsked) {
+  StudyPlan plan;
+  const auto dir = study("transfer_select", {"hyperneat-1", "hyperneat-2", "tau-hyperneat-1"}, plan);
+  FakeRig rig;
+  std::ostringstream progress;
+  TransferSettings only;
+  only.runs = {"tau-hyperneat-1"};
+  EXPECT_EQ(run_transfer(plan, dir, rig, only, nullptr, progress).rows.size(), 1u);
+  EXPECT_EQ(rig.calls, (std::vector<std::string>{"sim tau-hyperneat-1", "bridge tau-hyperneat-1"}));
+
+  FakeRig stopped;
+  int asked = 0;
+  const TransferOutcome done = run_transfer(
+      plan, dir, stopped, {}, [&] { return ++asked == 2; }, progress);
+  EXPECT_TRUE(done.interrupted);
+  EXPECT_EQ(done.rows.size(), 1u) << "the run finished before the stop is kept";
+  EXPECT_EQ(stopped.calls.size(), 2u);
+}
+
+TEST(TransferStudy, AStudyWithoutAChampionIsNamed) {
+  StudyPlan plan;
+  const auto dir = study("transfer_none", {}, plan);
+  FakeRig rig;
+  std::ostringstream progress;
+  EXPECT_THAT([&] { run_transfer(plan, dir, rig, {}, nullptr, progress); },
+              ThrowsMessage<taugait::BadInput>(HasSubstr("has no champion.genome.yaml in its runs")));
+  EXPECT_TRUE(rig.calls.empty());
 }
