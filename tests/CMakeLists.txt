@@ -64,6 +64,7 @@ taugait_test(test_reproduction LABEL unit SOURCES unit/test_reproduction.cpp LIB
 taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution taugait_gait)
 taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
 taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution taugait_config fmt::fmt)
+taugait_test(test_config_set LABEL unit SOURCES unit/test_config_set.cpp LIBS taugait_config)
 taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)
 taugait_test(test_batch_evaluator LABEL unit SOURCES unit/test_batch_evaluator.cpp LIBS taugait_evolution)
 taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp LIBS taugait_evolution_service)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/data_dir.hpp>
 #include <taugait/config/field_reader.hpp>
 #include <taugait/hardware/serial_port.hpp>
@@ -13,7 +14,9 @@
 namespace taugait::hardware {
 
 std::string default_hardware_config_path() {
-  return (config::data_dir() / "configs" / "hardware" / "quadratot.yaml").string();
+  // The installed or source tree's, not TAUGAIT_CONFIG_DIR's: a bus config is per robot, not per
+  // simulated set-up.
+  return (config::data_dir() / "configs" / config::config_file::hardware).string();
 }
 
 HardwareConfig load_hardware_config(const std::string& path) {

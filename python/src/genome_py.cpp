@@ -7,11 +7,11 @@
 #include <optional>
 #include <string>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/gait/joint_roles.hpp>
-#include <taugait/sim/sim_config.hpp>
 
 #include "bindings.hpp"
 #include "convert.hpp"
@@ -110,8 +110,7 @@ void bind_genome(py::module_& m) {
              std::optional<std::string> method) {
             const std::string name = method.value_or(g.method);
             if (name.empty()) throw ev::InvalidInput("the genome names no method: give method=...");
-            const std::filesystem::path layout =
-                substrate.value_or(std::filesystem::path(sim::config_dir()) / "substrate" / "quadratot.yaml");
+            const std::filesystem::path layout = substrate.value_or(taugait::config::ConfigSet().substrate());
             return ev::decode(g.genome, ev::method_from_name(name), taugait::gait::load_gait_substrate(layout));
           },
           py::arg("substrate") = py::none(), py::arg("method") = py::none(),

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
@@ -56,7 +57,7 @@ fs::path neat_file_of(const fs::path& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir / "neat", ec))
     if (e.path().extension() == ".yaml") return e.path();
-  return fs::path(sim::config_dir()) / "neat" / "paper.yaml";
+  return config::ConfigSet().neat();
 }
 
 py::dict read_config(const fs::path& dir) {
@@ -71,7 +72,7 @@ py::dict read_config(const fs::path& dir) {
 
 Trial make_trial(std::optional<fs::path> config_dir, std::optional<py::dict> overrides) {
   Trial t;
-  t.config_dir = config_dir ? config_dir->string() : sim::config_dir();
+  t.config_dir = config::ConfigSet(config_dir.value_or(fs::path())).root().string();
   if (!fs::is_directory(t.config_dir)) throw ev::InvalidInput("config_dir '" + t.config_dir + "' is not a directory");
   if (!overrides || overrides->empty()) {
     t.setup = gait::load_gait_setup(ev::Method::tau_hyperneat, t.config_dir);

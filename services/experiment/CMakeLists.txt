@@ -10,5 +10,5 @@ add_library(taugait_experiment src/study.cpp src/coordination.cpp src/rank_sum_t
                                src/transfer_study.cpp)
 target_include_directories(taugait_experiment PUBLIC include)
 target_link_libraries(taugait_experiment
-  PUBLIC taugait_evolution taugait_robot taugait_gait yaml-cpp
-  PRIVATE taugait_sim taugait_config taugait_process fmt::fmt spdlog::spdlog taugait_warnings)
+  PUBLIC taugait_evolution taugait_robot taugait_gait taugait_config yaml-cpp
+  PRIVATE taugait_sim taugait_process fmt::fmt spdlog::spdlog taugait_warnings)

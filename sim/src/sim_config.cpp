@@ -61,9 +61,4 @@ TrialParams load_trial_params(const std::string& path) {
   return parse_trial_params(YAML::Dump(n), path);
 }
 
-std::string config_dir() {
-  if (const char* d = std::getenv("TAUGAIT_CONFIG_DIR"); d && *d) return d;
-  return (config::data_dir() / "configs").string();
-}
-
 }  // namespace taugait::sim

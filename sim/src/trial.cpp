@@ -6,6 +6,7 @@
 #include <mutex>
 #include <type_traits>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/sim/bullet_robot.hpp>
 #include <taugait/sim/fitness.hpp>
 #include <taugait/sim/trial_loop.hpp>
@@ -13,12 +14,12 @@
 namespace taugait::sim {
 
 SimSetup load_sim_setup(const std::string& dir_in) {
-  const std::string dir = dir_in.empty() ? config_dir() : dir_in;
+  const config::ConfigSet configs(dir_in);
   SimSetup s;
-  s.model = load_robot_model(dir + "/robot/quadratot.urdf");
-  s.servo = load_servo_params(dir + "/robot/ax12a.yaml");
-  s.physics = load_physics_params(dir + "/sim/bullet.yaml");
-  s.trial = load_trial_params(dir + "/sim/trial.yaml");
+  s.model = load_robot_model(configs.robot_urdf().string());
+  s.servo = load_servo_params(configs.servo().string());
+  s.physics = load_physics_params(configs.physics().string());
+  s.trial = load_trial_params(configs.trial().string());
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <taugait/bridge/bridge_node.hpp>
+#include <taugait/config/config_set.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -238,7 +239,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   if (o.ros_mirror) {
     const std::filesystem::path bus_config = o.config.empty() ? hw::default_hardware_config_path() : o.config;
     const std::filesystem::path urdf = o.urdf.empty()
-                                           ? bus_config.parent_path().parent_path() / "robot" / "quadratot.urdf"
+                                           ? config::ConfigSet(bus_config.parent_path().parent_path()).robot_urdf()
                                            : std::filesystem::path(o.urdf);
     mirror = std::make_unique<robot_dds::RosMirror>(participant, robot_dds::RosMirrorOptions{urdf});
   }

@@ -16,6 +16,7 @@
 
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/cli/child.hpp>
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
@@ -80,9 +81,8 @@ bool animate_best_champions(const fs::path& dir, const ex::StudyAnalysis& a) {
   fs::create_directories(dir / "figures" / "animations");
   view::RenderOptions o;
   o.width = 480, o.height = 270, o.fps = 15;
-  const std::string configs = a.plan.config_dir.empty() ? sim::config_dir() : a.plan.config_dir;
   try {
-    o.urdf_text = view::read_urdf(configs + "/robot/quadratot.urdf");
+    o.urdf_text = view::read_urdf(config::ConfigSet(a.plan.config_dir).robot_urdf().string());
   } catch (const std::invalid_argument& e) {
     spdlog::error("cannot animate the champions: {}", e.what());
     return false;
@@ -283,7 +283,7 @@ std::string file_hash(const std::string& path, const std::string& like = "") {
 
 // A new study of the experiment `o.experiment`: its plan, and its own configs under <dir>/configs.
 std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
-  const std::string base = o.config_dir.empty() ? sim::config_dir() : o.config_dir;
+  const std::string base = config::ConfigSet(o.config_dir).root().string();
   const fs::path file = ex::find_experiment(o.experiment, base);
   const ex::ExperimentDefinition def = ex::load_experiment(file);
   ex::StudyPlan plan;

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/experiment/network_drawings.hpp>
 #include <taugait/gait/joint_roles.hpp>
-#include <taugait/sim/sim_config.hpp>
 
 namespace taugait::cli {
 
@@ -31,9 +31,8 @@ int draw(const DrawOptions& o) {
   const std::string name = fs::path(o.genome).filename().string();
   std::string text;
   if (o.substrate) {
-    const std::string dir = o.config_dir.empty() ? sim::config_dir() : o.config_dir;
     text = experiment::genome_substrate_dot(
-        file, gait::load_gait_substrate(fs::path(dir) / "substrate" / "quadratot.yaml"), name);
+        file, gait::load_gait_substrate(config::ConfigSet(o.config_dir).substrate()), name);
   } else {
     text = experiment::genome_cppn_dot(file, name);
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/substrate_file.hpp>
 #include <taugait/gait/joint_roles.hpp>
@@ -38,9 +39,9 @@ std::string describe(const std::vector<std::vector<std::string>>& legs) {
 }
 
 int generate(const GenerateOptions& o) {
-  const fs::path configs = sim::config_dir();
-  const fs::path urdf = o.urdf.empty() ? configs / "robot" / "quadratot.urdf" : fs::path(o.urdf);
-  const fs::path like = o.like.empty() ? configs / "substrate" / "quadratot.yaml" : fs::path(o.like);
+  const config::ConfigSet configs;
+  const fs::path urdf = o.urdf.empty() ? configs.robot_urdf() : fs::path(o.urdf);
+  const fs::path like = o.like.empty() ? configs.substrate() : fs::path(o.like);
   std::vector<std::string> order = o.joints;
   if (order.empty()) order.assign(std::begin(robot::kJointNames), std::end(robot::kJointNames));
 

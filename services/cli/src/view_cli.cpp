@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/gait/gait.hpp>
@@ -36,8 +37,7 @@ int render(const RenderCommand& c) {
     throw std::invalid_argument("--size '" + c.size + "' is not WIDTHxHEIGHT (e.g. 640x360)");
   if (o.width > 4096 || o.height > 4096)
     throw std::invalid_argument("--size '" + c.size + "' is larger than 4096x4096, more than a gait video needs");
-  const std::string dir = c.config_dir.empty() ? sim::config_dir() : c.config_dir;
-  o.urdf_text = view::read_urdf(dir + "/robot/quadratot.urdf");
+  o.urdf_text = view::read_urdf(config::ConfigSet(c.config_dir).robot_urdf().string());
   view::ReplayTimeline timeline;
   if (is_genome_file(c.input)) {
     // A genome: its trial, in this process (the same lock-step trial as evolution scores).

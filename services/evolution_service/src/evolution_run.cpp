@@ -11,13 +11,13 @@
 #include <fstream>
 
 #include <taugait/build_info/build_info.hpp>
+#include <taugait/config/config_set.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/generation_table.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/joint_roles.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
-#include <taugait/sim/sim_config.hpp>
 
 namespace taugait::evolution_service {
 
@@ -122,9 +122,10 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     run_.seed = o.seed;
     run_.local = o.local;
     // Absolute, so that a resume from another working directory reads the same files.
-    run_.config_dir = fs::absolute(o.config_dir.empty() ? sim::config_dir() : o.config_dir).lexically_normal().string();
-    run_.neat_config = o.neat_config.empty() ? run_.config_dir + "/neat/paper.yaml"
-                                             : fs::absolute(o.neat_config).lexically_normal().string();
+    const config::ConfigSet configs(fs::absolute(config::ConfigSet(o.config_dir).root()).lexically_normal());
+    run_.config_dir = configs.root().string();
+    run_.neat_config =
+        o.neat_config.empty() ? configs.neat().string() : fs::absolute(o.neat_config).lexically_normal().string();
     ev::NeatConfig config = ev::load_neat_config(run_.neat_config);
     if (o.population) config.population_size = *o.population;
     if (o.generations) config.generations = *o.generations;
@@ -139,7 +140,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     run_.setup_fingerprint = gait::setup_fingerprint(run_.config_dir);
     run_.sessions = {this_session(run_.setup_fingerprint)};
     const ev::Method method = ev::method_from_name(run_.method);
-    const auto layout = gait::load_gait_substrate(run_.config_dir + "/substrate/quadratot.yaml");
+    const auto layout = gait::load_gait_substrate(configs.substrate());
     population_.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run_.seed);
     write_run_file(dir_, run_);
     std::ofstream(dir_ / "generations.csv") << generation_csv_header();

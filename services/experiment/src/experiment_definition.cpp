@@ -137,8 +137,8 @@ fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file
     evolution::write_file_atomically(out / relative,
                                      it == e.overrides.end() ? text : overridden(text, relative, it->second, e.name));
   };
-  write("", "robot/quadratot.urdf");
-  for (const ConfigFile& c : kOverridableConfigs) write(c.key, c.path);
+  write("", std::string(config::config_file::robot_urdf));
+  for (const ConfigFile& c : kOverridableConfigs) write(c.key, std::string(c.path));
   const fs::path neat_base = neat_file.empty() ? base / "neat" / e.neat : neat_file;
   if (!fs::exists(neat_base)) throw BadInput(where + ": key 'neat': no " + neat_base.string());
   const fs::path neat = fs::path("neat") / neat_base.filename();

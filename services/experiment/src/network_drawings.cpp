@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/network_dot.hpp>
 #include <taugait/gait/joint_roles.hpp>
@@ -103,7 +104,7 @@ std::string champion_drawing(const StudyRun& run, const std::string& what) {
 bool draw_champion_networks(const fs::path& study_dir, const StudyAnalysis& a) {
   fs::create_directories(study_dir / "figures" / "networks");
   // One substrate for every method and run (the path gait::load_gait_setup reads it from).
-  const auto layout = gait::load_gait_substrate(fs::path(a.plan.config_dir) / "substrate" / "quadratot.yaml");
+  const auto layout = gait::load_gait_substrate(config::ConfigSet(a.plan.config_dir).substrate());
   for (const auto& r : a.runs) {
     const ev::GenomeFile file = ev::load_genome(r.run.dir / "champion.genome.yaml");
     const std::string name = fmt::format("{} run {} champion", r.run.method, r.run.index);

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
@@ -314,7 +315,8 @@ StudyAnalysis analyse_study(const fs::path& dir) {
   links << "method,run,layer,source,target,weight,delay_ticks,delay_ms\n";
   ByGeneration by_generation;
   // An uncapped fitness has no ceiling: no run is ever "at" it.
-  const bool capped = sim::max_plausible_fitness(sim::load_trial_params(a.plan.config_dir + "/sim/trial.yaml")) <= 10;
+  const bool capped =
+      sim::max_plausible_fitness(sim::load_trial_params(config::ConfigSet(a.plan.config_dir).trial().string())) <= 10;
   for (const StudyRun& run : finished) {
     RunAnalysis r = read_run_generations(run, capped, by_generation);
     const gait::GaitSetup setup = gait::load_gait_setup(ev::method_from_name(run.method), a.plan.config_dir);

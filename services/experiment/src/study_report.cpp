@@ -1,5 +1,6 @@
 #include <taugait/experiment/study_report.hpp>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/experiment/network_drawings.hpp>
 
@@ -116,7 +117,7 @@ struct Report {
         LT(label(T)),
         SH(short_label(H)),
         ST(short_label(T)),
-        tp(sim::load_trial_params(p.config_dir + "/sim/trial.yaml")),
+        tp(sim::load_trial_params(config::ConfigSet(p.config_dir).trial().string())),
         capped(sim::max_plausible_fitness(tp) <= 10),
         final_best(p.primary_endpoint == "final_best"),
         robust_primary(p.primary_endpoint == "robust_top10") {
@@ -557,7 +558,7 @@ void write_choices_table(Report& r) {
       "enabled genes only | {}{} |\n",
       nc.distance_small_weight_adjust ? "small-genome adjustment" : "Stanley's",
       nc.distance_enabled_only ? ", enabled genes only" : "");
-  const evolution::SubstrateLayout layout = gait::load_gait_substrate(p.config_dir + "/substrate/quadratot.yaml");
+  const evolution::SubstrateLayout layout = gait::load_gait_substrate(config::ConfigSet(p.config_dir).substrate());
   r.md << fmt::format("| rhythm | sin/cos inputs at {} Hz | the same | {} |\n", 1.32,
                       layout.oscillator
                           ? fmt::format("sin/cos inputs at {} Hz", layout.gait_frequency)

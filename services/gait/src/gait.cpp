@@ -1,5 +1,6 @@
 #include <taugait/gait/gait.hpp>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/gait/joint_roles.hpp>
 
@@ -8,11 +9,11 @@ namespace taugait::gait {
 namespace ev = evolution;
 
 GaitSetup load_gait_setup(ev::Method method, const std::string& config_dir) {
-  const std::string dir = config_dir.empty() ? sim::config_dir() : config_dir;
+  const config::ConfigSet configs(config_dir);
   GaitSetup s;
   s.method = method;
-  s.layout = load_gait_substrate(dir + "/substrate/quadratot.yaml");
-  s.sim = sim::load_sim_setup(dir);
+  s.layout = load_gait_substrate(configs.substrate());
+  s.sim = sim::load_sim_setup(configs.root().string());
   if (s.layout.tick_rate != s.sim.trial.control_rate) {
     throw ev::InvalidInput("substrate tick_rate " + std::to_string(s.layout.tick_rate) +
                            " Hz differs from the trial's control_rate " + std::to_string(s.sim.trial.control_rate) +

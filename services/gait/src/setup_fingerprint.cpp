@@ -11,18 +11,18 @@
 #include <sstream>
 #include <string_view>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
-#include <taugait/sim/sim_config.hpp>
 
 namespace taugait::gait {
 
 namespace {
 
 // The files load_gait_setup and load_sim_setup read, in a fixed order.
-const char* const kFiles[] = {"robot/quadratot.urdf", "robot/ax12a.yaml", "sim/bullet.yaml", "sim/trial.yaml",
-                              "substrate/quadratot.yaml"};
+namespace cf = config::config_file;
+constexpr std::string_view kFiles[] = {cf::robot_urdf, cf::servo, cf::physics, cf::trial, cf::substrate};
 
 // A number as the shortest text that reads back to the same double ("0.50", "5e-1" -> "0.5"), or
 // nullopt when `text` is not wholly a finite number.
@@ -112,7 +112,7 @@ std::string content_of(const std::string& file, const std::string& path) {
   if (file.ends_with(".yaml")) {
     try {
       // Requests carry the trial's duration and rate; the worker uses theirs.
-      canonical(YAML::Load(text), content, file == "sim/trial.yaml" ? " duration control_rate " : "");
+      canonical(YAML::Load(text), content, file == cf::trial ? " duration control_rate " : "");
     } catch (const YAML::Exception& e) {
       throw evolution::InvalidInput("'" + path + "' is not valid YAML: " + e.msg);
     }
@@ -151,11 +151,11 @@ std::string form_of(const std::string& fingerprint) {
 }  // namespace
 
 std::string setup_fingerprint(const std::string& config_dir, const std::string& like) {
-  const std::string dir = config_dir.empty() ? sim::config_dir() : config_dir;
+  const config::ConfigSet configs(config_dir);
   const bool legacy = form_of(like) == kLegacyFormat;
   std::string out = legacy ? kLegacyFormat : kFormat;
-  for (const char* file : kFiles) {
-    const std::string content = content_of(file, dir + "/" + file);
+  for (const std::string_view file : kFiles) {
+    const std::string content = content_of(std::string(file), configs.file(file).string());
     const std::uint64_t h = config::fnv1a64(content, legacy ? config::kLegacyBasis : config::kFnv1aBasis);
     out += fmt::format(" {}={:08x}", file, static_cast<std::uint32_t>(h));
   }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -56,9 +57,7 @@ struct Node {
         source(o.source) {
     if (o.ros_mirror) {
       mirror = std::make_unique<robot_dds::RosMirror>(
-          participant,
-          robot_dds::RosMirrorOptions{std::filesystem::path(o.config_dir.empty() ? sim::config_dir() : o.config_dir) /
-                                      "robot" / "quadratot.urdf"});
+          participant, robot_dds::RosMirrorOptions{config::ConfigSet(o.config_dir).robot_urdf()});
       owner = std::make_unique<dds::Reader<msg::JointState>>(participant, msg::kJointStateTopic);
     }
   }

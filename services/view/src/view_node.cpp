@@ -12,12 +12,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/msg/topics.hpp>
-#include <taugait/sim/sim_config.hpp>
 #include <taugait/view/replay_timeline.hpp>
 #include <taugait/view/view_json.hpp>
 #include <taugait/view/view_model.hpp>
@@ -62,7 +62,7 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
     spdlog::warn("view: listening on {}, not loopback: anyone who reaches {}:{} reads the robot's telemetry", o.bind,
                  o.bind, o.port);
   }
-  const std::string urdf_path = o.urdf.empty() ? sim::config_dir() + "/robot/quadratot.urdf" : o.urdf;
+  const std::string urdf_path = o.urdf.empty() ? config::ConfigSet().robot_urdf().string() : o.urdf;
   PageData page;
   page.urdf = read_urdf(urdf_path);
   page.config_json = page_config(!o.replay.empty(), o.replay, urdf_path, o.max_rate_hz);

@@ -173,8 +173,4 @@ PhysicsParams at_substeps(const PhysicsParams& p, int substeps);
 TrialParams load_trial_params(const std::string& path);
 TrialParams parse_trial_params(const std::string& yaml, const std::string& origin);
 
-// Where the default configs live: $TAUGAIT_CONFIG_DIR, else <prefix>/share/taugait/configs for an
-// installed binary, else the source tree's configs/ (config::data_dir()).
-std::string config_dir();
-
 }  // namespace taugait::sim

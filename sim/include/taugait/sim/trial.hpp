@@ -48,8 +48,8 @@ struct SimSetup {
   TrialParams trial;
 };
 
-// Loads configs/robot/quadratot.urdf, configs/robot/ax12a.yaml, configs/sim/bullet.yaml and
-// configs/sim/trial.yaml from `dir` (default: config_dir()).
+// Loads the robot model, servo, physics and trial configs of the config set in `dir` ("": the
+// default set, config::ConfigSet).
 SimSetup load_sim_setup(const std::string& dir = "");
 
 // Scores a trial tick by tick, wherever the robot is (in this process or across DDS): the

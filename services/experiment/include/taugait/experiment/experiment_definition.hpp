@@ -9,9 +9,12 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include <taugait/config/config_set.hpp>
 
 namespace taugait::experiment {
 
@@ -28,13 +31,13 @@ PrimaryEndpoint endpoint_from_name(const std::string& name);  // BadInput naming
 
 // The config files a study may change, by the name an experiment file uses for them.
 struct ConfigFile {
-  const char* key;   // in the experiment file's `overrides`
-  const char* path;  // under a config directory
+  const char* key;        // in the experiment file's `overrides`
+  std::string_view path;  // under a config directory (config::config_file)
 };
-inline constexpr ConfigFile kOverridableConfigs[] = {{"substrate", "substrate/quadratot.yaml"},
-                                                     {"trial", "sim/trial.yaml"},
-                                                     {"physics", "sim/bullet.yaml"},
-                                                     {"servo", "robot/ax12a.yaml"}};
+inline constexpr ConfigFile kOverridableConfigs[] = {{"substrate", config::config_file::substrate},
+                                                     {"trial", config::config_file::trial},
+                                                     {"physics", config::config_file::physics},
+                                                     {"servo", config::config_file::servo}};
 
 struct ExperimentDefinition {
   std::string name;         // the file's stem unless it says otherwise

@@ -26,7 +26,7 @@ struct SimNodeOptions {
   Clock clock = Clock::realtime;
   std::int32_t ownership_strength = 10;  // the bridge uses 20
   std::string source = "sim";            // JointState.source / Odometry.source
-  std::string config_dir;                // default: sim::config_dir()
+  std::string config_dir;                // default: config::ConfigSet()'s
   std::uint64_t ticks = 0;               // stop after this many control ticks (0 = until signalled)
   bool settle = true;                    // rest at the zero pose for trial.settle_time first
   // The ROS 2 mirrors rt/joint_states, rt/tf, rt/robot_description (robot_dds/ros_mirror.hpp),
