@@ -21,7 +21,6 @@
 #include <taugait/controller/dds_trial.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/errors/errors.hpp>
-#include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/gait/score.hpp>
@@ -74,7 +73,7 @@ void print_result(const sim::TrialResult& r) {
 }
 
 ev::Method method_of(const ev::GenomeFile& f) {
-  if (f.method.empty()) throw ev::InvalidInput("the genome file names no method (hyperneat or tau-hyperneat)");
+  if (f.method.empty()) throw BadInput("the genome file names no method (hyperneat or tau-hyperneat)");
   return ev::method_from_name(f.method);
 }
 
@@ -104,7 +103,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
         core.offer(gait::from_msg(c.genome()), ev::method_from_name(c.genome().method().to_string()));
         spdlog::info("champion of run {} (generation {}, fitness {:.3f}) staged", c.run_id().to_string(),
                      c.generation(), c.fitness());
-      } catch (const ev::InvalidInput& e) {
+      } catch (const BadInput& e) {
         spdlog::warn("champion refused: {}", e.what());
       }
     }
@@ -113,7 +112,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
       try {
         core.offer(gait::from_msg(g), ev::method_from_name(g.method().to_string()));
         spdlog::info("genome {} staged", g.id());
-      } catch (const ev::InvalidInput& e) {
+      } catch (const BadInput& e) {
         spdlog::warn("genome refused: {}", e.what());
       }
     }

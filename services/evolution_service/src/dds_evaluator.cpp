@@ -5,7 +5,7 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution_service/addressee_filter.hpp>
 #include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/genome_msg.hpp>
@@ -127,7 +127,7 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
                          st.setup_fingerprint().to_string());
     }
     if (const std::string why = m.core.stalled(Clock::now()); !why.empty())
-      throw evolution::InvalidInput("generation " + std::to_string(m.generation) + " cannot be evaluated: " + why);
+      throw BadInput("generation " + std::to_string(m.generation) + " cannot be evaluated: " + why);
     for (const Dispatch& d : m.core.tick(Clock::now())) {
       msg::EvaluationRequest r;
       r.run_id(m.core.settings().run_id);

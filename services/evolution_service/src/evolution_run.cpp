@@ -12,7 +12,7 @@
 
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/config/config_set.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/generation_table.hpp>
 #include <taugait/gait/gait.hpp>
@@ -82,7 +82,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
       const bool current = run_.setup_fingerprint.rfind(std::string(gait::kFormat) + " ", 0) == 0;
       const std::string same_form = current ? now : gait::setup_fingerprint(run_.config_dir, run_.setup_fingerprint);
       if (const std::string differ = gait::fingerprint_difference(same_form, run_.setup_fingerprint); !differ.empty())
-        throw ev::InvalidInput(fmt::format(
+        throw BadInput(fmt::format(
             "cannot resume '{}': the configs in '{}' are not those the run started with ({} differ{}); put the run "
             "back beside its configs, or restore them",
             dir_.string(), run_.config_dir, differ, differ.find(',') == std::string::npos ? "s" : ""));
@@ -93,7 +93,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
       const RunSession& last = run_.sessions.back();
       if (last.commit != session.commit || last.build_type != session.build_type) {
         if (!o.allow_other_binary)
-          throw ev::InvalidInput(fmt::format(
+          throw BadInput(fmt::format(
               "cannot resume '{}': its last session was computed by commit {} ({} build), this binary is {} ({} "
               "build); resuming would mix two programs' results in one run. Resume with that binary, or pass "
               "--allow-other-binary to go on anyway (run.yaml then records it)",
@@ -173,7 +173,7 @@ GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, 
   // A generation in which no trial could run is no generation: stop before breeding from it,
   // so the checkpoint stays at the last real one and the reason reaches the user.
   if (!outcomes.empty() && r.errors == static_cast<int>(outcomes.size())) {
-    throw ev::InvalidInput(fmt::format(
+    throw BadInput(fmt::format(
         "every trial of generation {} failed ({} of {}), e.g. genome {}: {}; the run stops at generation {} "
         "(its checkpoint is kept)",
         g, r.errors, outcomes.size(), population.genomes()[0].id, outcomes[0].error, g));

@@ -12,7 +12,7 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/population.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/verified_evaluator.hpp>

@@ -18,7 +18,7 @@
 
 #include <taugait/config/field_reader.hpp>
 #include <taugait/config/input_file.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 
 namespace taugait::evolution_service {
@@ -109,16 +109,16 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
 RunFile read_run_file(const fs::path& dir) {
   const fs::path p = dir / "run.yaml";
   const std::optional<std::string> text =
-      ev::body_after_checksum_line(config::read_input_file_or_throw<ev::InvalidInput>(p, 1u << 20, "run file"));
+      ev::body_after_checksum_line(config::read_input_file_or_throw<BadInput>(p, 1u << 20, "run file"));
   if (!text)
-    throw ev::InvalidInput("run file '" + p.string() +
-                           "': its checksum does not match its content (edited by hand, or damaged); a run's "
-                           "seed, method and budget are what its checkpoints were computed with");
+    throw BadInput("run file '" + p.string() +
+                   "': its checksum does not match its content (edited by hand, or damaged); a run's "
+                   "seed, method and budget are what its checkpoints were computed with");
   YAML::Node n;
   try {
     n = config::load_text(*text, "run file '" + p.string() + "'");
   } catch (const config::ConfigError& e) {
-    throw ev::InvalidInput(e.what());
+    throw BadInput(e.what());
   }
   RunFile r;
   try {
@@ -154,14 +154,14 @@ RunFile read_run_file(const fs::path& dir) {
     }
     f.finish();
   } catch (const config::ConfigError& e) {
-    throw ev::InvalidInput(e.what());
+    throw BadInput(e.what());
   } catch (const YAML::Exception& e) {
-    throw ev::InvalidInput("run file '" + p.string() + "' has a malformed value: " + e.what());
+    throw BadInput("run file '" + p.string() + "' has a malformed value: " + e.what());
   }
   r.neat_config = resolved(dir, r.neat_config);
   r.config_dir = resolved(dir, r.config_dir);
   if (r.run_id.empty() || r.run_id.size() > 64)
-    throw ev::InvalidInput("run file '" + p.string() + "': run_id must have 1 to 64 characters");
+    throw BadInput("run file '" + p.string() + "': run_id must have 1 to 64 characters");
   return r;
 }
 
@@ -170,7 +170,7 @@ std::string run_id_in(const fs::path& dir) {
   if (!fs::exists(dir / "run.yaml", ec)) return "";
   try {
     return read_run_file(dir).run_id;
-  } catch (const ev::InvalidInput&) {
+  } catch (const BadInput&) {
     return "";  // being written (atomically, so only before it exists) or not ours
   }
 }
@@ -192,8 +192,7 @@ std::string default_run_directory(const std::string& method, std::uint64_t seed)
 
 void check_new_run_directory(const fs::path& dir) {
   if (ev::has_run_checkpoint(dir)) {
-    throw ev::InvalidInput("'" + dir.string() +
-                           "' already holds a run; resume it with --resume or choose another --out");
+    throw BadInput("'" + dir.string() + "' already holds a run; resume it with --resume or choose another --out");
   }
   if (!fs::exists(dir)) return;
   // A run that never finished a generation starts again; anything else that calls itself run.yaml
@@ -204,9 +203,8 @@ void check_new_run_directory(const fs::path& dir) {
     const bool ours = name == "processes.log" || name == "run.lock" ||
                       (our_run && (name == "run.yaml" || name == "generations.csv" || name == "dispatch.yaml"));
     if (!ours) {
-      throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + name.string() + "'" +
-                             (name == "run.yaml" ? ", which is not a taugait run file" : "") +
-                             "): choose another --out");
+      throw BadInput("'" + dir.string() + "' is not empty (it holds '" + name.string() + "'" +
+                     (name == "run.yaml" ? ", which is not a taugait run file" : "") + "): choose another --out");
     }
   }
 }
@@ -225,22 +223,22 @@ RunDirectoryLock::RunDirectoryLock(const fs::path& dir, const std::string& file,
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd_ < 0) {
     const int err = errno;
-    throw ev::InvalidInput("cannot open '" + path.string() + "': " +
-                           (err == ELOOP ? std::string("it is a symbolic link, which a run never makes")
-                                         : std::generic_category().message(err)));
+    throw BadInput("cannot open '" + path.string() + "': " +
+                   (err == ELOOP ? std::string("it is a symbolic link, which a run never makes")
+                                 : std::generic_category().message(err)));
   }
   if (struct stat st{}; ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd_);
     fd_ = -1;
-    throw ev::InvalidInput("'" + path.string() + "' is not a regular file: it is not a run's lock");
+    throw BadInput("'" + path.string() + "' is not a regular file: it is not a run's lock");
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd_);
     fd_ = -1;
     if (err == EWOULDBLOCK)
-      throw ev::InvalidInput("'" + dir.string() + "' is in use by " + holder_of(path) + " (" + holder_does + ")");
-    throw ev::InvalidInput("cannot lock '" + path.string() + "': " + std::generic_category().message(err));
+      throw BadInput("'" + dir.string() + "' is in use by " + holder_of(path) + " (" + holder_does + ")");
+    throw BadInput("cannot lock '" + path.string() + "': " + std::generic_category().message(err));
   }
   // Who holds it, for the next one's message; the lock, not this text, is what excludes.
   const std::string pid = std::to_string(::getpid()) + "\n";

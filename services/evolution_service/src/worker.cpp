@@ -16,7 +16,7 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/take_loop.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution_service/addressee_filter.hpp>
 #include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/gait.hpp>

@@ -5,7 +5,7 @@
 #include <type_traits>
 #include <utility>
 
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 
 namespace taugait::gait {
 

@@ -1,7 +1,7 @@
 #include <taugait/gait/gait.hpp>
 
 #include <taugait/config/config_set.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/gait/joint_roles.hpp>
 
 namespace taugait::gait {
@@ -15,9 +15,8 @@ GaitSetup load_gait_setup(ev::Method method, const std::string& config_dir) {
   s.layout = load_gait_substrate(configs.substrate());
   s.sim = sim::load_sim_setup(configs.root().string());
   if (s.layout.tick_rate != s.sim.trial.control_rate) {
-    throw ev::InvalidInput("substrate tick_rate " + std::to_string(s.layout.tick_rate) +
-                           " Hz differs from the trial's control_rate " + std::to_string(s.sim.trial.control_rate) +
-                           " Hz");
+    throw BadInput("substrate tick_rate " + std::to_string(s.layout.tick_rate) +
+                   " Hz differs from the trial's control_rate " + std::to_string(s.sim.trial.control_rate) + " Hz");
   }
   return s;
 }

@@ -4,12 +4,10 @@
 #include <numbers>
 #include <string>
 
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/gait/joint_roles.hpp>
 
 namespace taugait::gait {
-
-using evolution::InvalidInput;
 
 GaitController::GaitController(const evolution::SubstrateSpec& spec, const evolution::SubstrateLayout& layout,
                                const std::array<JointRange, kJoints>& joints)
@@ -20,7 +18,7 @@ GaitController::GaitController(const evolution::SubstrateSpec& spec, const evolu
       inputs_(spec.num_inputs, 0.0),
       outputs_(spec.num_outputs, 0.0) {
   if (layout.inputs.size() != spec.num_inputs || layout.outputs.size() != spec.num_outputs) {
-    throw InvalidInput("gait controller: substrate and layout sizes differ");
+    throw BadInput("gait controller: substrate and layout sizes differ");
   }
   check_joint_roles(layout, kJoints, "gait controller: substrate");
   for (const auto& c : layout.inputs)

@@ -1,6 +1,6 @@
 #include <taugait/gait/genome_msg.hpp>
 
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 
 namespace taugait::gait {
 
@@ -11,9 +11,8 @@ static_assert(ev::kGenomeMaxNodes == msg::GENOME_MAX_NODES && ev::kGenomeMaxConn
 
 msg::Genome to_msg(const ev::Genome& g, const std::string& method) {
   if (g.nodes.size() > msg::GENOME_MAX_NODES || g.connections.size() > msg::GENOME_MAX_CONNECTIONS) {
-    throw ev::InvalidInput("genome " + std::to_string(g.id) + " is too large for the wire (" +
-                           std::to_string(g.nodes.size()) + " nodes, " + std::to_string(g.connections.size()) +
-                           " connections)");
+    throw BadInput("genome " + std::to_string(g.id) + " is too large for the wire (" + std::to_string(g.nodes.size()) +
+                   " nodes, " + std::to_string(g.connections.size()) + " connections)");
   }
   msg::Genome m;
   m.id(g.id);
@@ -54,13 +53,13 @@ ev::Genome from_msg(const msg::Genome& m) {
       case msg::NODE_OUTPUT: ng.kind = ev::NodeKind::output; break;
       case msg::NODE_HIDDEN: ng.kind = ev::NodeKind::hidden; break;
       default:
-        throw ev::InvalidInput("genome " + std::to_string(g.id) + ": node " + std::to_string(n.id()) +
-                               " has unknown kind " + std::to_string(n.kind()));
+        throw BadInput("genome " + std::to_string(g.id) + ": node " + std::to_string(n.id()) + " has unknown kind " +
+                       std::to_string(n.kind()));
     }
     const auto a = ev::activation_from_name(n.activation().to_string());
     if (!a)
-      throw ev::InvalidInput("genome " + std::to_string(g.id) + ": node " + std::to_string(n.id()) +
-                             " has unknown activation '" + n.activation().to_string() + "'");
+      throw BadInput("genome " + std::to_string(g.id) + ": node " + std::to_string(n.id()) +
+                     " has unknown activation '" + n.activation().to_string() + "'");
     ng.activation = *a;
     g.nodes.push_back(ng);
   }

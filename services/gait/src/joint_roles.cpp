@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 
 namespace taugait::gait {
 
@@ -28,29 +28,26 @@ void check_joint_roles(const ev::SubstrateLayout& l, std::size_t joints, const s
     if (role == "sin" || role == "cos") continue;
     const int j = joint_of_role(role, joints);
     if (j < 0)
-      throw ev::InvalidInput(origin + ": inputs[" + std::to_string(i) + "]: role '" + role + "' is not 'joint N' " +
-                             range + ", 'sin' or 'cos'");
+      throw BadInput(origin + ": inputs[" + std::to_string(i) + "]: role '" + role + "' is not 'joint N' " + range +
+                     ", 'sin' or 'cos'");
     if (input[static_cast<std::size_t>(j)])
-      throw ev::InvalidInput(origin + ": inputs[" + std::to_string(i) + "]: role '" + role +
-                             "' appears twice in the input layer");
+      throw BadInput(origin + ": inputs[" + std::to_string(i) + "]: role '" + role +
+                     "' appears twice in the input layer");
     input[static_cast<std::size_t>(j)] = true;
   }
   for (std::size_t i = 0; i < l.outputs.size(); ++i) {
     const auto& role = l.outputs[i].role;
     const int j = joint_of_role(role, joints);
     if (j < 0)
-      throw ev::InvalidInput(origin + ": outputs[" + std::to_string(i) + "]: role '" + role + "' is not 'joint N' " +
-                             range);
+      throw BadInput(origin + ": outputs[" + std::to_string(i) + "]: role '" + role + "' is not 'joint N' " + range);
     if (output[static_cast<std::size_t>(j)])
-      throw ev::InvalidInput(origin + ": outputs[" + std::to_string(i) + "]: role '" + role +
-                             "' appears twice in the output layer");
+      throw BadInput(origin + ": outputs[" + std::to_string(i) + "]: role '" + role +
+                     "' appears twice in the output layer");
     output[static_cast<std::size_t>(j)] = true;
   }
   for (std::size_t j = 0; j < joints; ++j) {
-    if (!input[j])
-      throw ev::InvalidInput(origin + ": the input layer has no cell for 'joint " + std::to_string(j) + "'");
-    if (!output[j])
-      throw ev::InvalidInput(origin + ": the output layer has no cell for 'joint " + std::to_string(j) + "'");
+    if (!input[j]) throw BadInput(origin + ": the input layer has no cell for 'joint " + std::to_string(j) + "'");
+    if (!output[j]) throw BadInput(origin + ": the output layer has no cell for 'joint " + std::to_string(j) + "'");
   }
 }
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <taugait/config/input_file.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 
 namespace taugait::gait {
 
@@ -44,8 +44,8 @@ std::span<const ScorePart> score_parts() {
 
 Score score_of(const sim::TrialResult& r) {
   if (r.leg_frequency.size() > kLegs)
-    throw ev::InvalidInput(fmt::format("the trial scores {} legs; a score carries at most {} (trial.yaml: legs)",
-                                       r.leg_frequency.size(), kLegs));
+    throw BadInput(fmt::format("the trial scores {} legs; a score carries at most {} (trial.yaml: legs)",
+                               r.leg_frequency.size(), kLegs));
   Score s;
   s.fitness = r.fitness;
   s.fitness_distance = r.fitness_distance;
@@ -68,8 +68,8 @@ Score score_of(const ev::Outcome& o) {
   Score s;
   if (!o.error.empty()) return s;
   if (o.metrics.size() != kParts.size())
-    throw ev::InvalidInput(fmt::format("an outcome with {} metrics is not a gait score (which has {}: {}, ...)",
-                                       o.metrics.size(), kParts.size(), kParts[0].name));
+    throw BadInput(fmt::format("an outcome with {} metrics is not a gait score (which has {}: {}, ...)",
+                               o.metrics.size(), kParts.size(), kParts[0].name));
   s.fitness = o.fitness;
   for (std::size_t i = 0; i < kParts.size(); ++i) kParts[i].set(s, o.metrics[i]);
   return s;
@@ -86,7 +86,7 @@ ChampionInfo read_champion_info(const ev::GenomeFile& champion, const std::files
   auto at = [&](std::string_view key) {
     const auto it = champion.info.find(std::string(key));
     if (it == champion.info.end())
-      throw ev::InvalidInput(fmt::format("'{}' is not a champion file: its info has no '{}'", file.string(), key));
+      throw BadInput(fmt::format("'{}' is not a champion file: its info has no '{}'", file.string(), key));
     return it->second;
   };
   ChampionInfo c;
@@ -95,7 +95,7 @@ ChampionInfo read_champion_info(const ev::GenomeFile& champion, const std::files
     if (p.in_champion_file) p.set(c.score, at(p.name));
   const double g = at("generation");
   if (!(g >= 0 && g <= 4294967295.0 && g == static_cast<double>(static_cast<std::uint32_t>(g))))
-    throw ev::InvalidInput(fmt::format("'{}': generation {} is not a generation number", file.string(), g));
+    throw BadInput(fmt::format("'{}': generation {} is not a generation number", file.string(), g));
   c.generation = static_cast<std::uint32_t>(g);
   return c;
 }
@@ -117,31 +117,30 @@ std::string result_json(const Score& s, double fall_time) {
 }
 
 Score read_result_file(const std::filesystem::path& file) {
-  const std::string text =
-      config::read_input_file_or_throw<ev::InvalidInput>(file, config::kMaxConfigBytes, "result file");
+  const std::string text = config::read_input_file_or_throw<BadInput>(file, config::kMaxConfigBytes, "result file");
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ev::InvalidInput(fmt::format("result file '{}' is not JSON: {}", file.string(), e.what()));
+    throw BadInput(fmt::format("result file '{}' is not JSON: {}", file.string(), e.what()));
   }
   auto node = [&](std::string_view key) {
     const YAML::Node n = root.IsMap() ? root[std::string(key)] : YAML::Node();
-    if (!n) throw ev::InvalidInput(fmt::format("result file '{}' has no '{}'", file.string(), key));
+    if (!n) throw BadInput(fmt::format("result file '{}' has no '{}'", file.string(), key));
     return n;
   };
   auto number = [&](const YAML::Node& n, std::string_view key) {
     try {
       return n.as<double>();
     } catch (const YAML::Exception&) {
-      throw ev::InvalidInput(fmt::format("result file '{}': '{}' is not a number", file.string(), key));
+      throw BadInput(fmt::format("result file '{}': '{}' is not a number", file.string(), key));
     }
   };
   Score s;
   s.fitness = number(node("fitness"), "fitness");
   const YAML::Node legs = node("leg_frequency");
   if (!legs.IsSequence() || legs.size() != kLegs)
-    throw ev::InvalidInput(fmt::format("result file '{}': 'leg_frequency' is not a list of {}", file.string(), kLegs));
+    throw BadInput(fmt::format("result file '{}': 'leg_frequency' is not a list of {}", file.string(), kLegs));
   for (const ScorePart& p : kParts) {
     if (p.leg >= 0) {
       p.set(s, number(legs[static_cast<std::size_t>(p.leg)], "leg_frequency"));
@@ -149,7 +148,7 @@ Score read_result_file(const std::filesystem::path& file) {
       try {
         p.set(s, node(p.name).as<bool>() ? 1.0 : 0.0);
       } catch (const YAML::Exception&) {
-        throw ev::InvalidInput(fmt::format("result file '{}': '{}' is not true or false", file.string(), p.name));
+        throw BadInput(fmt::format("result file '{}': '{}' is not true or false", file.string(), p.name));
       }
     } else {
       p.set(s, number(node(p.name), p.name));

@@ -14,7 +14,7 @@
 #include <taugait/config/config_set.hpp>
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 
 namespace taugait::gait {
 
@@ -101,8 +101,8 @@ void canonical_xml(const tinyxml2::XMLElement& e, std::string& out) {
 }
 
 std::string read(const std::string& path) {
-  return config::read_input_file_or_throw<evolution::InvalidInput>(path, config::kMaxConfigBytes,
-                                                                   "a config of the set-up fingerprint");
+  return config::read_input_file_or_throw<BadInput>(path, config::kMaxConfigBytes,
+                                                    "a config of the set-up fingerprint");
 }
 
 // The content that counts: YAML and XML as parsed, anything else as bytes.
@@ -114,12 +114,12 @@ std::string content_of(const std::string& file, const std::string& path) {
       // Requests carry the trial's duration and rate; the worker uses theirs.
       canonical(YAML::Load(text), content, file == cf::trial ? " duration control_rate " : "");
     } catch (const YAML::Exception& e) {
-      throw evolution::InvalidInput("'" + path + "' is not valid YAML: " + e.msg);
+      throw BadInput("'" + path + "' is not valid YAML: " + e.msg);
     }
   } else if (file.ends_with(".urdf")) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement())
-      throw evolution::InvalidInput("'" + path + "' is not valid XML: " + std::string(doc.ErrorStr()));
+      throw BadInput("'" + path + "' is not valid XML: " + std::string(doc.ErrorStr()));
     canonical_xml(*doc.RootElement(), content);
   } else {
     content = text;

@@ -18,7 +18,7 @@ namespace taugait::controller {
 class ControllerCore {
  public:
   explicit ControllerCore(gait::GaitSetup setup);
-  // Decodes and stages `genome` (InvalidInput if malformed; the running genome stays).
+  // Decodes and stages `genome` (BadInput if malformed; the running genome stays).
   void offer(const evolution::Genome& genome, evolution::Method method);
   bool has_genome();
   // The next tick's targets (the staged genome, if any, starts here from its first tick).

@@ -45,7 +45,7 @@ struct GenerationRecord {
 class EvolutionRun {
  public:
   // A new run in options.out (or the default directory), or the run in options.resume; the
-  // directory is locked for the object's life. InvalidInput for a directory that holds another
+  // directory is locked for the object's life. BadInput for a directory that holds another
   // run, a run file or checkpoint that cannot be read, or a locked directory.
   explicit EvolutionRun(const EvolutionOptions& options);
 
@@ -56,7 +56,7 @@ class EvolutionRun {
   double best_ever() const { return best_ever_; }
 
   // Scores the current generation with `outcomes` (genomes() order), evaluated in `seconds`,
-  // breeds the next and writes the files. InvalidInput, with nothing written and the population
+  // breeds the next and writes the files. BadInput, with nothing written and the population
   // unchanged, when every trial failed: no generation is bred from no scores.
   GenerationRecord record(const std::vector<evolution::Outcome>& outcomes, double seconds);
 

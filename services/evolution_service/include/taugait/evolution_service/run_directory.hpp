@@ -41,7 +41,7 @@ struct RunFile {
 // a run directory can move together with its configs, and resuming works from anywhere. The
 // file starts with a checksum line, so a hand edit (a changed seed) is noticed.
 void write_run_file(const std::filesystem::path& dir, const RunFile& run);
-// InvalidInput naming the file and what is wrong: missing, unreadable, not YAML, a key missing,
+// BadInput naming the file and what is wrong: missing, unreadable, not YAML, a key missing,
 // unknown or repeated, or a checksum that does not match (edited by hand).
 RunFile read_run_file(const std::filesystem::path& dir);
 // The run id in dir/run.yaml, or "" while there is none (yet).
@@ -74,12 +74,12 @@ std::string default_run_directory(const std::string& method, std::uint64_t seed)
 // Whether a new run may be written into `dir`: it may not exist yet, be empty, hold only
 // `taugait evolve`'s processes.log, or hold a run of ours that never finished a generation
 // (a run.yaml that reads as one, no checkpoint, nothing but a run's own files; it starts again).
-// InvalidInput for a directory that holds a run (resume it) or anybody else's files, naming one.
+// BadInput for a directory that holds a run (resume it) or anybody else's files, naming one.
 void check_new_run_directory(const std::filesystem::path& dir);
 
 // An exclusive advisory lock (flock) on dir/run.lock, released when this object or the process
 // goes, so a crash never leaves a stale lock. run.lock is opened without following a symlink and
-// must be a regular file: a link to someone's file is refused, never truncated. InvalidInput naming the holder's PID
+// must be a regular file: a link to someone's file is refused, never truncated. BadInput naming the holder's PID
 // when another process holds it: two services may never write one run.
 class RunDirectoryLock {
  public:

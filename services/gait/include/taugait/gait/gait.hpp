@@ -26,7 +26,7 @@ GaitSetup load_gait_setup(evolution::Method method, const std::string& config_di
 
 std::array<JointRange, kJoints> joint_ranges(const sim::RobotModel& model);
 
-// The substrate controller a genome decodes into (InvalidInput for a malformed genome).
+// The substrate controller a genome decodes into (BadInput for a malformed genome).
 GaitController make_controller(const evolution::Genome& genome, const GaitSetup& setup);
 
 // One trial of the genome's gait in a fresh simulated world.

@@ -21,7 +21,7 @@ struct JointRange {
 class GaitController {
  public:
   // The layout's cell roles (joint_roles.hpp) say which input and output carries what; a layout
-  // whose roles do not name every joint (check_joint_roles) is evolution::InvalidInput.
+  // whose roles do not name every joint (check_joint_roles) is BadInput.
   GaitController(const evolution::SubstrateSpec& spec, const evolution::SubstrateLayout& layout,
                  const std::array<JointRange, kJoints>& joints);
 

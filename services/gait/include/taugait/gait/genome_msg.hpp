@@ -1,6 +1,6 @@
 // evolution::Genome <-> msg::Genome (the IDL type on rt/taugait/genome, evaluation requests and
 // the champion). Decoding validates: a malformed genome from the wire (cycles, dangling ids,
-// unknown activations, too many genes) is an evolution::InvalidInput naming the defect.
+// unknown activations, too many genes) is an BadInput naming the defect.
 #pragma once
 
 #include <string>

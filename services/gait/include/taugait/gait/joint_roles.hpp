@@ -16,7 +16,7 @@ namespace taugait::gait {
 int joint_of_role(const std::string& role, std::size_t joints);
 
 // Every input is 'sin', 'cos' or a 'joint j', and every joint has one input and one output cell;
-// evolution::InvalidInput naming `origin`, the cell and the role otherwise.
+// BadInput naming `origin`, the cell and the role otherwise.
 void check_joint_roles(const evolution::SubstrateLayout& layout, std::size_t joints, const std::string& origin);
 
 // A substrate file, read and checked for a robot of `joints` joints.

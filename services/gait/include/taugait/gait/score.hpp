@@ -48,14 +48,14 @@ struct ScorePart {
 // phi_0..phi_4, fell.
 std::span<const ScorePart> score_parts();
 
-// The trial's score. InvalidInput when it scores more than kLegs legs (trial.yaml: legs): never
+// The trial's score. BadInput when it scores more than kLegs legs (trial.yaml: legs): never
 // truncated silently.
 Score score_of(const sim::TrialResult& r);
 
 // The outcome the evolution core sees: fitness F, metrics the parts in score_parts() order.
 evolution::Outcome to_outcome(const Score& s);
 // Back from an outcome. An outcome with an error scores nothing (every part 0); one whose
-// metrics are not exactly score_parts() is InvalidInput (it came from another evaluator).
+// metrics are not exactly score_parts() is BadInput (it came from another evaluator).
 Score score_of(const evolution::Outcome& o);
 
 // A champion file's info: F, every part with in_champion_file, and the generation it was
@@ -65,13 +65,13 @@ struct ChampionInfo {
   Score score;
   std::uint32_t generation = 0;
 };
-// What a champion file says of its genome; InvalidInput naming `file` and the missing key.
+// What a champion file says of its genome; BadInput naming `file` and the missing key.
 ChampionInfo read_champion_info(const evolution::GenomeFile& champion, const std::filesystem::path& file);
 
 // `taugait run --result`'s JSON: the score's keys (legs as one array "leg_frequency", fell as a
 // boolean) and the fall time; doubles written exactly.
 std::string result_json(const Score& s, double fall_time);
-// Reads such a file back; InvalidInput naming the file and the missing or malformed key.
+// Reads such a file back; BadInput naming the file and the missing or malformed key.
 Score read_result_file(const std::filesystem::path& file);
 
 }  // namespace taugait::gait

@@ -14,7 +14,7 @@ namespace taugait::gait {
 // "fp3 robot/quadratot.urdf=1a2b3c4d robot/ax12a.yaml=… sim/bullet.yaml=… sim/trial.yaml=…
 // substrate/quadratot.yaml=…" for the configs in `config_dir` ("" = the default): per file, the
 // low 32 bits of the standard FNV-1a of its canonical content. At most 256 characters.
-// InvalidInput when a file cannot be read or parsed. The first word names the form: "fp2" is the
+// BadInput when a file cannot be read or parsed. The first word names the form: "fp2" is the
 // same with the legacy FNV basis (config/fnv1a.hpp); older fingerprints (hashes of YAML with
 // numbers as text and of the URDF's bytes) have no such word.
 // `like`: a fingerprint of either form to compare with (a run begun by an earlier build); the
