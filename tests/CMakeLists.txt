@@ -115,6 +115,7 @@ taugait_test(test_multiple_comparisons LABEL unit SOURCES unit/test_multiple_com
 taugait_test(test_report_cells LABEL unit SOURCES unit/test_report_cells.cpp LIBS taugait_experiment)
 taugait_test(test_paper_claims LABEL unit SOURCES unit/test_paper_claims.cpp LIBS taugait_experiment)
 taugait_test(test_arm_comparisons LABEL unit SOURCES unit/test_arm_comparisons.cpp LIBS taugait_experiment)
+taugait_test(test_study_resume LABEL unit SOURCES unit/test_study_resume.cpp LIBS taugait_experiment taugait_config)
 taugait_test(test_trial_options LABEL unit SOURCES unit/test_trial_options.cpp LIBS taugait_sim)
 taugait_test(test_config_fields LABEL unit SOURCES unit/test_config_fields.cpp LIBS taugait_sim taugait_config)
 taugait_test(test_errors LABEL unit SOURCES unit/test_errors.cpp LIBS taugait_config taugait_evolution taugait_hardware taugait_process taugait_sim)

@@ -7,7 +7,7 @@ add_library(taugait_experiment src/study.cpp src/coordination.cpp src/rank_sum_t
                                src/study_scheduler.cpp src/multiple_comparisons.cpp src/delay_ablation.cpp
                                src/progress_format.cpp src/study_progress.cpp src/csv_table.cpp
                                src/study_comparison.cpp src/arm_comparisons.cpp
-                               src/transfer_study.cpp)
+                               src/transfer_study.cpp src/study_resume.cpp)
 target_include_directories(taugait_experiment PUBLIC include)
 target_link_libraries(taugait_experiment
   PUBLIC taugait_evolution taugait_robot taugait_gait taugait_config yaml-cpp

@@ -17,8 +17,6 @@
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/cli/child.hpp>
 #include <taugait/config/config_set.hpp>
-#include <taugait/config/fnv1a.hpp>
-#include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -36,6 +34,7 @@
 #include <taugait/experiment/study_comparison.hpp>
 #include <taugait/experiment/study_progress.hpp>
 #include <taugait/experiment/study_report.hpp>
+#include <taugait/experiment/study_resume.hpp>
 #include <taugait/experiment/study_scheduler.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
@@ -272,15 +271,6 @@ std::string source_commit() {
   return std::string(build_info::commit());
 }
 
-// "fnv1a64:<16 hex digits>" of a file's bytes; `like` "<16 hex digits>" alone (studies begun by a
-// build with the legacy FNV basis) gives the hash in that form.
-std::string file_hash(const std::string& path, const std::string& like = "") {
-  const std::string text = config::read_input_file_or_throw<BadInput>(path, config::kMaxConfigBytes, "NEAT config");
-  const bool legacy = !like.empty() && like.find(':') == std::string::npos;
-  if (legacy) return fmt::format("{:016x}", config::fnv1a64(text, config::kLegacyBasis));
-  return fmt::format("fnv1a64:{:016x}", config::fnv1a64(text));
-}
-
 // A new study of the experiment `o.experiment`: its plan, and its own configs under <dir>/configs.
 std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
   const std::string base = config::ConfigSet(o.config_dir).root().string();
@@ -314,7 +304,7 @@ std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
   plan.neat_config = fs::absolute(neat).lexically_normal().string();
   plan.source_commit = source_commit();
   plan.setup_fingerprint = gait::setup_fingerprint(plan.config_dir);
-  plan.neat_config_hash = file_hash(plan.neat_config);
+  plan.neat_config_hash = ex::neat_config_hash(plan.neat_config);
   ex::write_study_file(dir, plan);
   std::cerr << fmt::format("study '{}' of {} ({}), its configs in {}\n", plan.name, file.string(),
                            def.description.empty() ? "no description" : def.description, (dir / "configs").string());
@@ -327,32 +317,8 @@ int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
   if (!o.resume.empty()) {
     dir = o.resume;
     plan = ex::read_study_file(dir);
-    // One study, one set-up: runs evolved under other configs must not join it.
-    if (!plan.setup_fingerprint.empty() && !gait::comparable_form(plan.setup_fingerprint)) {
-      spdlog::warn("{}'s set-up fingerprint is of an older form and cannot be compared: its configs are not checked",
-                   dir.string());
-    } else if (!plan.setup_fingerprint.empty()) {
-      const std::string now = gait::setup_fingerprint(plan.config_dir, plan.setup_fingerprint);
-      if (const std::string diff = gait::fingerprint_difference(now, plan.setup_fingerprint); !diff.empty())
-        throw BadInput("'" + dir.string() + "' was begun with other configs (" + diff +
-                       " changed since): its runs and new ones would not be comparable; start a new "
-                       "study");
-    }
-    if (!plan.neat_config_hash.empty() && file_hash(plan.neat_config, plan.neat_config_hash) != plan.neat_config_hash)
-      throw BadInput("'" + dir.string() + "' was begun with other NEAT parameters (" + plan.neat_config +
-                     " changed since); start a new study");
-    // One study, one binary: runs of another build are not from one program (the simulator, the
-    // fitness or the decoder may differ), unless asked for, and then each run's run.yaml says so.
-    if (const std::string commit = source_commit(); !plan.source_commit.empty() && commit != plan.source_commit) {
-      if (!o.allow_other_binary)
-        throw BadInput(fmt::format(
-            "'{}' was begun by commit {}; this binary is from {}: its runs and the ones this binary would add or "
-            "continue are not from one program. Resume with that binary, or pass --allow-other-binary (each "
-            "run's run.yaml then records which sessions were computed by which binary)",
-            dir.string(), plan.source_commit, commit));
-      spdlog::warn("{} was begun by commit {}; this binary is from {}: resuming anyway, as asked", dir.string(),
-                   plan.source_commit, commit);
-    }
+    for (const std::string& w : ex::check_resumable(dir, plan, source_commit(), o.allow_other_binary))
+      spdlog::warn("{}", w);
     if (o.generations && *o.generations != plan.generations) {
       plan.generations = *o.generations;  // extend (or shorten) the budget of every run
       ex::write_study_file(dir, plan);
