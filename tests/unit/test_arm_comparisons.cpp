@@ -66,7 +66,8 @@ TEST(ArmComparisons, TheFirstArmAgainstEachOtherIsOneHolmFamilyAndTheRestIsSecon
 }
 
 TEST(ArmComparisons, TheSectionNamesTheFindingItsDirectionAndEachArm) {
-  const std::string md = ex::arm_comparisons_section(three_arms(), last20, "mean F over the last 20 generations");
+  const std::string md = ex::arm_comparisons_section(three_arms(), ex::compare_arms(three_arms(), last20), last20,
+                                                     "mean F over the last 20 generations");
   EXPECT_NE(md.find("Holm over these 2 comparisons"), std::string::npos) << md;
   EXPECT_NE(md.find("Findings: τ-zero below HyperNEAT.\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| τ-HyperNEAT vs HyperNEAT | secondary |"), std::string::npos) << md;
@@ -80,7 +81,7 @@ TEST(ArmComparisons, NoFindingIsSaidWhenTheFamilyHasNone) {
   ex::StudyAnalysis a = three_arms();
   for (auto& r : a.runs)
     if (r.run.method == "hyperneat") r.last20_mean -= 4.75;  // now overlapping too
-  const std::string md = ex::arm_comparisons_section(a, last20, "the endpoint");
+  const std::string md = ex::arm_comparisons_section(a, ex::compare_arms(a, last20), last20, "the endpoint");
   EXPECT_NE(md.find("Findings: none of the primary comparisons."), std::string::npos) << md;
 }
 

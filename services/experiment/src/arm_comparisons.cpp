@@ -89,14 +89,12 @@ void write_arm_table(std::ostringstream& md, const StudyAnalysis& a, const RunMe
       tail == 1 ? std::string("last generation") : fmt::format("last {} generations", tail));
   for (const auto& arm : a.plan.methods) {
     const auto v = method_values(a, arm, m);
-    std::vector<double> sorted = v;
-    std::sort(sorted.begin(), sorted.end());
-    const std::size_t n = sorted.size();
-    const std::string median = n == 0 ? "–" : fmt::format("{:.3f}", (sorted[(n - 1) / 2] + sorted[n / 2]) / 2);
+    const std::size_t n = v.size();
+    const std::string mid = n == 0 ? "–" : fmt::format("{:.3f}", median(v));
     auto of = [&](double RunAnalysis::*field, double scale) {
       return method_values(a, arm, [&](const RunAnalysis& r) { return scale * (r.*field); });
     };
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", label(arm), n, mean_std(v), median,
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", label(arm), n, mean_std(v), mid,
                       mean_std(of(&RunAnalysis::last20_species, 1), "{:.2f}"),
                       mean_std(of(&RunAnalysis::final_best, 1)),
                       mean_std(of(&RunAnalysis::final_fall_fraction, 100), "{:.1f}"));
@@ -105,8 +103,8 @@ void write_arm_table(std::ostringstream& md, const StudyAnalysis& a, const RunMe
 
 }  // namespace
 
-std::string arm_comparisons_section(const StudyAnalysis& a, const RunMeasure& m, const std::string& endpoint) {
-  const auto cs = compare_arms(a, m);
+std::string arm_comparisons_section(const StudyAnalysis& a, const std::vector<ArmComparison>& cs, const RunMeasure& m,
+                                    const std::string& endpoint) {
   const auto& arms = a.plan.methods;
   std::ostringstream md;
   md << "\n## The arms compared\n\n";

@@ -10,6 +10,7 @@
 #include <taugait/errors/errors.hpp>
 #include <taugait/evolution/batch_evaluator.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/gait/gait.hpp>
 
 namespace taugait::experiment {
@@ -139,13 +140,6 @@ double mean(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;
   return v.empty() ? 0 : s / static_cast<double>(v.size());
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 // Share of `draws` that keep F within 0.5 of `evolved` or above it.

@@ -95,6 +95,14 @@ std::string champion_animation(const std::string& method) {
 
 namespace {
 
+// The claim row that is the primary endpoint, when this report tests it (a robust_top10 study's
+// primary endpoint is the robustness report's).
+std::optional<PaperClaim> primary_claim(const StudyPlan& p) {
+  for (PaperClaim& c : paper_claims(p))
+    if (!c.primary_when.empty() && c.primary_when == p.primary_endpoint) return std::move(c);
+  return std::nullopt;
+}
+
 // What every section of the report reads: the study, its plan and trial settings, and the two
 // methods compared (the first against the second, whichever the experiment names).
 struct Report {
@@ -105,6 +113,10 @@ struct Report {
   std::string last_gens;
   sim::TrialParams tp;
   bool capped, final_best, robust_primary;
+  // With more than two arms and a primary endpoint this report tests: the first arm against each
+  // other arm (The arms compared), computed once. Empty otherwise.
+  std::optional<PaperClaim> primary;
+  std::vector<ArmComparison> arms;
   std::ostringstream md;
 
   Report(const fs::path& d, const StudyAnalysis& analysis)
@@ -123,7 +135,10 @@ struct Report {
         robust_primary(p.primary_endpoint == "robust_top10") {
     const std::size_t tail = tail_generations(p.generations);
     last_gens = tail == 1 ? "the last generation" : fmt::format("the last {} generations", tail);
+    primary = primary_claim(p);
+    if (p.methods.size() > 2 && primary) arms = compare_arms(a, primary->measure);
   }
+  bool arms_compared_here() const { return !arms.empty(); }
 };
 
 void write_title(Report& r) {
@@ -267,19 +282,6 @@ std::optional<ClaimRow> claim_row(const Report& r, const PaperClaim& c) {
   return row;
 }
 
-// The claim row that is the primary endpoint, when this report tests it (a robust_top10 study's
-// primary endpoint is the robustness report's).
-std::optional<PaperClaim> primary_claim(const StudyPlan& p) {
-  for (PaperClaim& c : paper_claims(p))
-    if (!c.primary_when.empty() && c.primary_when == p.primary_endpoint) return std::move(c);
-  return std::nullopt;
-}
-
-// A study of more than two arms whose primary analysis is in this report (The arms compared).
-bool arms_compared_here(const Report& r) {
-  return r.p.methods.size() > 2 && primary_claim(r.p).has_value();
-}
-
 void write_claims(Report& r) {
   r.md << "## The paper's claims vs this study\n\n";
   r.md << fmt::format(
@@ -303,18 +305,17 @@ void write_claims(Report& r) {
   const auto secondary_tests = std::count_if(holm.begin(), holm.end(), [](double x) { return !std::isnan(x); });
   // With more arms the primary row is the first of the primary family (The arms compared), and
   // its Holm p is that family's.
-  if (arms_compared_here(r)) {
-    const double family_holm = compare_arms(r.a, primary_claim(r.p)->measure).front().holm;
+  if (r.arms_compared_here()) {
     for (std::size_t i = 0; i < rows.size(); ++i)
-      if (rows[i].primary) holm[i] = family_holm;
+      if (rows[i].primary) holm[i] = r.arms.front().holm;
   }
   r.md << fmt::format(
       "{} The other rows are secondary: beside each of their p is its Holm "
       "adjustment over the {} secondary tests of this table (family-wise error rate α = 0.05; the rows share runs, "
       "which Holm allows). A secondary row is evidence of a difference only if its Holm p is below 0.05.\n\n",
-      arms_compared_here(r) ? "The primary endpoint's row is the first of the primary comparisons in *The arms "
-                              "compared*; beside its p is its Holm p over that family."
-                            : "The primary endpoint's p stands alone.",
+      r.arms_compared_here() ? "The primary endpoint's row is the first of the primary comparisons in *The arms "
+                               "compared*; beside its p is its Holm p over that family."
+                             : "The primary endpoint's p stands alone.",
       secondary_tests);
   r.md << fmt::format("| claim | paper | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|---|\n",
                       r.LH, r.LT, r.SH, r.ST);
@@ -350,10 +351,9 @@ void write_speciation_confound(Report& r) {
 
 // The first arm against each other arm (the primary family), when there are more than two.
 void write_arms_compared(Report& r) {
-  if (!arms_compared_here(r)) return;
-  const PaperClaim c = *primary_claim(r.p);
-  r.md << arm_comparisons_section(r.a, c.measure, c.claim);
-  write_arm_comparisons_csv(r.dir / "analysis" / "arm_comparisons.csv", compare_arms(r.a, c.measure));
+  if (!r.arms_compared_here()) return;
+  r.md << arm_comparisons_section(r.a, r.arms, r.primary->measure, r.primary->claim);
+  write_arm_comparisons_csv(r.dir / "analysis" / "arm_comparisons.csv", r.arms);
 }
 
 void write_each_run(Report& r) {

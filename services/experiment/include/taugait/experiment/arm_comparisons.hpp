@@ -27,11 +27,11 @@ struct ArmComparison {
 // primary family, Holm over those with a p), then each remaining pair (plan order, secondary).
 std::vector<ArmComparison> compare_arms(const StudyAnalysis& analysis, const RunMeasure& measure);
 
-// The report section "The arms compared": the comparisons above with their effect sizes, which
-// are findings, and a per-arm table of the primary endpoint and its context (species, the last
-// generation's best F, falls). `endpoint` names the measure in prose.
-std::string arm_comparisons_section(const StudyAnalysis& analysis, const RunMeasure& measure,
-                                    const std::string& endpoint);
+// The report section "The arms compared": `comparisons` (compare_arms of `measure`) with their
+// effect sizes, which are findings, and a per-arm table of the primary endpoint and its context
+// (species, the last generation's best F, falls). `endpoint` names the measure in prose.
+std::string arm_comparisons_section(const StudyAnalysis& analysis, const std::vector<ArmComparison>& comparisons,
+                                    const RunMeasure& measure, const std::string& endpoint);
 
 // The comparisons as CSV, one row each: reference, other, role, the sample sizes and means, U,
 // the exact flag, p, Holm p, Cliff's delta, the Hodges-Lehmann shift and its interval, the

@@ -34,5 +34,7 @@ struct Summary {
   double min = 0, max = 0;
 };
 Summary summarize(const std::vector<double>& v);
+// The middle value, or the mean of the two middle values; 0 for no values.
+double median(std::vector<double> v);
 
 }  // namespace taugait::experiment
