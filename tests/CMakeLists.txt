@@ -105,6 +105,7 @@ taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp L
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
 taugait_test(test_study_comparison LABEL unit SOURCES unit/test_study_comparison.cpp LIBS taugait_experiment)
 taugait_test(test_study_scheduler LABEL unit SOURCES unit/test_study_scheduler.cpp LIBS taugait_experiment)
+taugait_test(test_study_runner LABEL unit SOURCES unit/test_study_runner.cpp LIBS taugait_experiment)
 taugait_test(test_robustness LABEL unit SOURCES unit/test_robustness.cpp LIBS taugait_experiment taugait_sim)
 taugait_test(test_delay_ablation LABEL unit SOURCES unit/test_delay_ablation.cpp LIBS taugait_experiment)
 taugait_test(test_experiment_definition LABEL unit SOURCES unit/test_experiment_definition.cpp

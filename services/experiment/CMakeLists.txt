@@ -7,8 +7,8 @@ add_library(taugait_experiment src/study.cpp src/coordination.cpp src/rank_sum_t
                                src/study_scheduler.cpp src/multiple_comparisons.cpp src/delay_ablation.cpp
                                src/progress_format.cpp src/study_progress.cpp src/csv_table.cpp
                                src/study_comparison.cpp src/arm_comparisons.cpp
-                               src/transfer_study.cpp src/study_resume.cpp)
+                               src/transfer_study.cpp src/study_resume.cpp src/study_runner.cpp)
 target_include_directories(taugait_experiment PUBLIC include)
 target_link_libraries(taugait_experiment
-  PUBLIC taugait_evolution taugait_robot taugait_gait taugait_config yaml-cpp
-  PRIVATE taugait_sim taugait_process fmt::fmt spdlog::spdlog taugait_warnings)
+  PUBLIC taugait_evolution taugait_robot taugait_gait taugait_config taugait_process yaml-cpp
+  PRIVATE taugait_sim fmt::fmt spdlog::spdlog taugait_warnings)

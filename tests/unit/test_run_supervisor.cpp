@@ -10,53 +10,14 @@
 
 #include <taugait/process/run_supervisor.hpp>
 
+#include "fake_processes.hpp"
+
 using namespace taugait::process;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-namespace {
-
-// Every call of every fake, in order, e.g. "start worker a", "terminate svc", "kill svc".
-struct Journal {
-  std::vector<std::string> lines;
-};
-
-struct FakeProcess : Process {
-  Journal& journal;
-  std::string name;
-  bool alive = true;
-  bool obeys_sigterm = true;  // false: only SIGKILL stops it
-  int exit_status = 0;
-  FakeProcess(Journal& j, std::string n) : journal(j), name(std::move(n)) {}
-  bool running() override { return alive; }
-  void terminate() override {
-    journal.lines.push_back("terminate " + name);
-    if (obeys_sigterm) {
-      alive = false;
-      exit_status = 0;
-    }
-  }
-  void kill() override {
-    journal.lines.push_back("kill " + name);
-    alive = false;
-    exit_status = 137;
-  }
-  int wait(int) override { return alive ? -1 : exit_status; }
-};
-
-struct FakeLauncher : Launcher {
-  Journal journal;
-  std::vector<FakeProcess*> started;
-  std::unique_ptr<Process> start(const std::vector<std::string>& args) override {
-    journal.lines.push_back("start " + args.at(0) + " " + args.at(1));
-    auto p = std::make_unique<FakeProcess>(journal, args.at(1));
-    started.push_back(p.get());
-    return p;
-  }
-};
-
-}  // namespace
+using taugait::test::FakeLauncher;
 
 TEST(RunSupervisor, StopsTheServicesBeforeTheWorkersAndKillsWhatIgnoresSigterm) {
   FakeLauncher launcher;

@@ -35,7 +35,7 @@
 #include <taugait/experiment/study_progress.hpp>
 #include <taugait/experiment/study_report.hpp>
 #include <taugait/experiment/study_resume.hpp>
-#include <taugait/experiment/study_scheduler.hpp>
+#include <taugait/experiment/study_runner.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
 #include <taugait/view/render.hpp>
@@ -116,21 +116,15 @@ int analyze(const fs::path& dir, bool animations = false) {
   return plotted ? 0 : 1;
 }
 
-// The evolution service of one study run: a new run's arguments, or a resume's.
-std::vector<std::string> run_service_arguments(const ex::StudyRun& r, const ex::StudyPlan& plan, const StudyOptions& o,
-                                               const std::vector<std::string>& common) {
-  std::vector<std::string> args = common;
-  args.insert(args.end(), {"evolution", "--generations", std::to_string(plan.generations)});
-  if (evolution::has_run_checkpoint(r.dir)) {
-    args.insert(args.end(), {"--resume", r.dir.string()});
-    if (o.allow_other_binary) args.push_back("--allow-other-binary");
-  } else {
-    args.insert(args.end(),
-                {"--out", r.dir.string(), "--method", r.method, "--seed", std::to_string(r.seed), "--population",
-                 std::to_string(plan.population), "--neat", plan.neat_config, "--config-dir", plan.config_dir});
+// The run files StudyRunner reads: each run's checkpoint and the run id its service wrote.
+class DirectoryRunFiles final : public ex::RunFiles {
+ public:
+  bool has_checkpoint(const fs::path& run_dir) const override { return evolution::has_run_checkpoint(run_dir); }
+  std::uint32_t finished_generations(const fs::path& run_dir) const override {
+    return ex::finished_generations(run_dir);
   }
-  return args;
-}
+  std::string wire_run_id(const fs::path& run_dir) const override { return es::run_id_in(run_dir); }
+};
 
 // timing.yaml as this session begins: the sessions before it, and how this one runs.
 ex::StudyTiming session_timing(const fs::path& dir, const ex::StudyPlan& plan, const StudyOptions& o) {
@@ -142,70 +136,43 @@ ex::StudyTiming session_timing(const fs::path& dir, const ex::StudyPlan& plan, c
   return timing;
 }
 
-// The progress line's inputs: the scheduler's counts and each running run's latest progress.
-ex::StudyProgress study_progress(const ex::StudyScheduler& scheduler,
-                                 const std::map<std::string, msg::RunProgress>& latest, const ex::StudyPlan& plan,
-                                 bool blind, double elapsed_seconds) {
-  ex::StudyProgress line;
-  line.finished_generations = scheduler.finished_generations();
-  line.total_generations = scheduler.total_generations();
-  line.generations_this_session = scheduler.generations_this_session();
-  line.elapsed_seconds = elapsed_seconds;
-  line.population = plan.population;
-  line.generations_per_run = plan.generations;
-  line.blind = blind;
-  for (const auto& r : scheduler.active()) {
-    auto it = latest.find(r.id());
-    line.running.push_back(it == latest.end()
-                               ? ex::RunningRun{r.id()}
-                               : ex::RunningRun{r.id(), true, it->second.generation(), it->second.best_fitness_ever()});
-  }
-  return line;
-}
-
 // Evolves every unfinished run of the study: `parallel_runs` evolution services at once, all on
-// the same worker processes; StudyScheduler decides which run when. Returns 0 when every run is
-// finished.
+// the same worker processes; StudyRunner decides which run when. This shell adds the processes,
+// the DDS progress reader, the clock, the progress line and timing.yaml. Returns 0 when every run
+// is finished.
 int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const ex::StudyPlan& plan,
                 const StudyOptions& o) {
-  const auto runs = ex::study_runs(plan, dir);
-  std::map<std::string, std::uint32_t> finished;
-  for (const auto& r : runs) finished[r.id()] = ex::finished_generations(r.dir);
-  ex::StudyScheduler scheduler(runs, finished, plan.generations, o.parallel_runs);
-  if (scheduler.done()) return 0;
   const std::string log = (dir / "processes.log").string();
+  ChildLauncher launcher(log);
+  process::RunSupervisor supervisor(launcher);  // services by study run id
+  const DirectoryRunFiles files;
+  ex::StudyRunner runner(plan, dir, {o.parallel_runs, o.allow_other_binary, dds_arguments(dds_options)}, supervisor,
+                         files);
+  if (runner.done()) return 0;
   ex::StudyTiming timing = session_timing(dir, plan, o);
   const double wall_before = timing.wall_seconds, evaluations_before = timing.evaluations;
   std::cerr << fmt::format(
       "taugait experiment: {} of {} runs to evolve ({} x {} genomes each), {} worker process(es), {} run(s) at once; "
       "logs: {}\n",
-      scheduler.runs_to_evolve(), scheduler.runs(), plan.generations, plan.population, o.workers, o.parallel_runs, log);
-
-  const std::vector<std::string> common = dds_arguments(dds_options);
-  ChildLauncher launcher(log);
-  process::RunSupervisor supervisor(launcher);  // services by study run id
+      runner.scheduler().runs_to_evolve(), runner.scheduler().runs(), plan.generations, plan.population, o.workers,
+      o.parallel_runs, log);
   for (const auto& args : worker_arguments(o.workers, "study", dds_options, plan.config_dir))
     supervisor.start_worker(args);
-  auto start = [&](const ex::StudyRun& r) {
-    supervisor.start_service(r.id(), run_service_arguments(r, plan, o, common));
-  };
 
   const dds::DdsOptions mine = dds::for_component(dds_options, "taugait experiment", "monitor");
   dds::Participant participant(mine);
   dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
-  std::map<std::string, msg::RunProgress> latest;
-  std::map<std::string, std::string> study_run_of;  // wire run id -> the study's run name
   const bool tty = isatty(2);
   const auto started = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   auto show = [&] {
-    const ex::StudyProgress line =
-        study_progress(scheduler, latest, plan, o.blind, std::chrono::duration<double>(Clock::now() - started).count());
-    std::cerr << (tty ? "\r\033[K" : "") << ex::study_progress_line(line) << (tty ? "" : "\n") << std::flush;
+    std::cerr << (tty ? "\r\033[K" : "") << ex::study_progress_line(runner.progress_inputs(elapsed(), o.blind))
+              << (tty ? "" : "\n") << std::flush;
   };
   auto save_timing = [&] {
-    timing.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - started).count();
+    timing.wall_seconds = wall_before + elapsed();
     timing.evaluations =
-        evaluations_before + static_cast<double>(scheduler.generations_this_session()) * plan.population;
+        evaluations_before + static_cast<double>(runner.scheduler().generations_this_session()) * plan.population;
     ex::write_timing_file(dir, timing);
   };
 
@@ -213,17 +180,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   loop.add(progress, [&] {
     msg::RunProgress p;
     bool changed = false;
-    while (progress.take(p)) {
-      // A run's wire id is in its run.yaml (written by its service); map it to the study's name.
-      const std::string id = p.run_id().to_string();
-      if (!study_run_of.count(id)) {
-        for (const auto& r : scheduler.active()) study_run_of[es::run_id_in(r.dir)] = r.id();
-      }
-      auto named = study_run_of.find(id);
-      if (named == study_run_of.end() || id.empty()) continue;  // not one of this study's runs
-      changed |= scheduler.progress(named->second, p.generation());
-      latest[named->second] = p;
-    }
+    while (progress.take(p)) changed |= runner.progress(p.run_id().to_string(), p.generation(), p.best_fitness_ever());
     if (changed) show();
   });
   auto* shutdown = dds::Shutdown::instance();
@@ -232,35 +189,24 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
       loop.stop();
       return;
     }
-    for (const process::ServiceExit& e : supervisor.take_exits()) {
-      const ex::StudyRun& r = *std::find_if(scheduler.active().begin(), scheduler.active().end(),
-                                            [&](const ex::StudyRun& a) { return a.id() == e.name; });
-      const std::uint32_t done = ex::finished_generations(r.dir);
-      scheduler.exited(e.name, e.status, done);
-      if (e.status != 0 || done < plan.generations)
-        spdlog::error("run {} stopped at generation {} (status {}); see {}", e.name, done, e.status, log);
+    const ex::StudyRunner::Step step = runner.step();
+    for (const std::string& problem : step.problems) spdlog::error("{}; see {}", problem, log);
+    if (step.changed) {
       save_timing();
-    }
-    if (scheduler.failed()) {
-      loop.stop();
-      return;
-    }
-    for (const ex::StudyRun& r : scheduler.start()) {
-      start(r);
       show();
     }
-    if (scheduler.done()) loop.stop();
+    if (runner.failed() || runner.done()) loop.stop();
   });
   if (tty) std::cerr << "\n";
   const bool interrupted = shutdown && shutdown->requested();
   (void)supervisor.stop();  // the services first (each writes its last generation), then the workers
   save_timing();
-  if (interrupted || scheduler.failed()) {
+  if (interrupted || runner.failed()) {
     std::cerr << fmt::format(
         "{}: every run keeps its last finished generation in {}; continue with\n"
         "  taugait experiment run --resume {}\n",
         interrupted ? "interrupted" : "a run failed", dir.string(), dir.string());
-    return interrupted ? kExitInterrupted : scheduler.failed();
+    return interrupted ? kExitInterrupted : runner.failed();
   }
   return 0;
 }
