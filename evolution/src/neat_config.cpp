@@ -3,14 +3,137 @@
 #include <yaml-cpp/yaml.h>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/field_visitor.hpp>
 #include <taugait/config/input_file.hpp>
 
-#include <fstream>
-#include <sstream>
+#include <concepts>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {
+
+namespace {
+
+// The visitors of config/field_visitor.hpp, with what NEAT's fields need beyond them: counts
+// (unsigned) and a non-empty list of choices (the activation functions).
+struct ReadNeatFields : config::ReadFields {
+  void count(const char* key, std::uint32_t& field, int lo, int hi) {
+    field = static_cast<std::uint32_t>(reader.integer(key, static_cast<int>(field), lo, hi));
+  }
+  template <class E>
+  void choices(const char* key, std::vector<E>& field, const std::map<std::string, E>& options) {
+    const YAML::Node list = reader.node(key);
+    if (!list) return;
+    if (!list.IsSequence() || list.size() == 0) reader.fail(key, "expected a non-empty list");
+    field.clear();
+    for (const auto& n : list) {
+      const std::string s = n.IsScalar() ? n.Scalar() : "";
+      const auto it = options.find(s);
+      if (it == options.end()) {
+        std::string known;
+        for (const auto& [name, value] : options) known += (known.empty() ? "" : ", ") + name;
+        reader.fail(key, "'" + s + "' is not one of " + known);
+      }
+      field.push_back(it->second);
+    }
+  }
+};
+
+struct WriteNeatFields : config::WriteFields {
+  void count(const char* key, std::uint32_t field, int, int) { map[key] = field; }
+  template <class E>
+  void choices(const char* key, const std::vector<E>& field, const std::map<std::string, E>& options) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const E f : field)
+      for (const auto& [name, value] : options)
+        if (value == f) list.push_back(name);
+    map[key] = list;
+  }
+};
+
+const std::map<std::string, Activation>& activation_names() {
+  static const std::map<std::string, Activation> names = [] {
+    std::map<std::string, Activation> m;
+    for (const Activation a : kAllActivations) m[std::string(activation_name(a))] = a;
+    return m;
+  }();
+  return names;
+}
+
+// NeatConfig's fields, each listed once: the reader and the writer (neat_config_yaml) visit this
+// list, so a field added here is read and written alike, and a key not in it is refused.
+template <class Visitor, class C>
+requires std::same_as<std::remove_const_t<C>, NeatConfig>
+void visit_fields(Visitor& v, C& c) {
+  static const std::map<std::string, DistanceWeights> distance_weights{{"mean", DistanceWeights::mean},
+                                                                       {"sum", DistanceWeights::sum}};
+  static const std::map<std::string, SelectionScheme> selections{{"species", SelectionScheme::species},
+                                                                 {"global_roulette", SelectionScheme::global_roulette},
+                                                                 {"random_search", SelectionScheme::random_search}};
+  static const std::map<std::string, CrossoverRule> crossover_rules{{"fitter", CrossoverRule::fitter},
+                                                                    {"union", CrossoverRule::union_}};
+  static const std::map<std::string, WeightMutationMode> weight_mutations{{"gaussian", WeightMutationMode::gaussian},
+                                                                          {"blend", WeightMutationMode::blend}};
+  static const std::map<std::string, ActivationScope> scopes{
+      {"hidden", ActivationScope::hidden},
+      {"hidden_and_outputs", ActivationScope::hidden_and_outputs},
+      {"all", ActivationScope::all}};
+  const auto& activations = activation_names();
+  v.count("population_size", c.population_size, 2, 100000);
+  v.count("generations", c.generations, 1, 1000000);
+  v.number("excess_coefficient", c.excess_coefficient, 0, 100);
+  v.number("disjoint_coefficient", c.disjoint_coefficient, 0, 100);
+  v.number("weight_coefficient", c.weight_coefficient, 0, 100);
+  v.choice("distance_weights", c.distance_weights, distance_weights);
+  v.count("distance_small_genome", c.distance_small_genome, 0, 1000000);
+  v.flag("distance_small_weight_adjust", c.distance_small_weight_adjust);
+  v.flag("distance_enabled_only", c.distance_enabled_only);
+  v.number("compatibility_threshold", c.compatibility_threshold, 0, 1e6);
+  v.count("target_species", c.target_species, 0, 100000);
+  v.number("threshold_step", c.threshold_step, 0, 1e6);
+  v.number("threshold_min", c.threshold_min, 0, 1e6);
+  v.choice("selection", c.selection, selections);
+  v.number("survival_threshold", c.survival_threshold, 0, 1);
+  v.count("species_elitism", c.species_elitism, 0, 100000);
+  v.count("elitism_min_species_size", c.elitism_min_species_size, 0, 100000);
+  v.count("stagnation_generations", c.stagnation_generations, 0, 1000000);
+  v.number("mutation_only_fraction", c.mutation_only_fraction, 0, 1);
+  v.number("interspecies_mating", c.interspecies_mating, 0, 1);
+  v.choice("crossover_rule", c.crossover_rule, crossover_rules);
+  v.flag("crossover_weight_mutation", c.crossover_weight_mutation);
+  v.number("disabled_gene_inherit_disabled", c.disabled_gene_inherit_disabled, 0, 1);
+  v.choice("weight_mutation", c.weight_mutation, weight_mutations);
+  v.number("weight_mutation_genome_rate", c.weight_mutation_genome_rate, 0, 1);
+  v.number("weight_mutation_connection_rate", c.weight_mutation_connection_rate, 0, 1);
+  v.number("perturb_power", c.perturb_power, 0, 1e3);
+  v.number("reset_rate", c.reset_rate, 0, 1);
+  v.number("blend_keep", c.blend_keep, 0, 1);
+  v.number("weight_limit", c.weight_limit, 0, 1e6);
+  v.number("init_range", c.init_range, 0, 1e6);
+  v.number("add_node_small", c.add_node_small, 0, 1);
+  v.number("add_node_large", c.add_node_large, 0, 1);
+  v.number("add_connection_small", c.add_connection_small, 0, 1);
+  v.number("add_connection_large", c.add_connection_large, 0, 1);
+  v.count("large_genome_connections", c.large_genome_connections, 0, 1000000);
+  v.count("max_nodes", c.max_nodes, 1, static_cast<int>(kGenomeMaxNodes));
+  v.count("max_connections", c.max_connections, 1, static_cast<int>(kGenomeMaxConnections));
+  v.number("toggle_enable_rate", c.toggle_enable_rate, 0, 1);
+  v.choices("activations", c.activations, activations);
+  v.number("activation_mutation_rate", c.activation_mutation_rate, 0, 1);
+  v.choice("activation_scope", c.activation_scope, scopes);
+  v.choice("input_activation", c.input_activation, activations);
+  v.choice("output_activation", c.output_activation, activations);
+}
+
+// A member added to NeatConfig must join the list above: its size (x86-64) with the fields listed.
+static_assert(sizeof(NeatConfig) == 304, "NeatConfig changed: list the new field in its visit_fields");
+
+}  // namespace
 
 NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin) {
   YAML::Node root;
@@ -22,87 +145,23 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
   NeatConfig c;
   try {
     config::FieldReader r(root, origin);
-    auto prob = [&](const char* key, double& field) { field = r.number(key, field, 0, 1); };
-    auto whole = [&](const char* key, std::uint32_t& field, int lo, int hi) {
-      field = static_cast<std::uint32_t>(r.integer(key, static_cast<int>(field), lo, hi));
-    };
-    auto activation = [&](const char* key, Activation& field) {
-      const YAML::Node n = r.node(key);
-      if (!n) return;
-      const auto a = activation_from_name(n.IsScalar() ? n.Scalar() : "");
-      if (!a) r.fail(key, "'" + (n.IsScalar() ? n.Scalar() : std::string()) + "' is not an activation function");
-      field = *a;
-    };
-    whole("population_size", c.population_size, 2, 100000);
-    whole("generations", c.generations, 1, 1000000);
-    c.excess_coefficient = r.number("excess_coefficient", c.excess_coefficient, 0, 100);
-    c.disjoint_coefficient = r.number("disjoint_coefficient", c.disjoint_coefficient, 0, 100);
-    c.weight_coefficient = r.number("weight_coefficient", c.weight_coefficient, 0, 100);
-    c.distance_weights = r.choice<DistanceWeights>("distance_weights", c.distance_weights,
-                                                   {{"mean", DistanceWeights::mean}, {"sum", DistanceWeights::sum}});
-    whole("distance_small_genome", c.distance_small_genome, 0, 1000000);
-    c.distance_small_weight_adjust = r.flag("distance_small_weight_adjust", c.distance_small_weight_adjust);
-    c.distance_enabled_only = r.flag("distance_enabled_only", c.distance_enabled_only);
-    c.compatibility_threshold = r.number("compatibility_threshold", c.compatibility_threshold, 0, 1e6);
-    whole("target_species", c.target_species, 0, 100000);
-    c.threshold_step = r.number("threshold_step", c.threshold_step, 0, 1e6);
-    c.threshold_min = r.number("threshold_min", c.threshold_min, 0, 1e6);
-    c.selection = r.choice<SelectionScheme>("selection", c.selection,
-                                            {{"species", SelectionScheme::species},
-                                             {"global_roulette", SelectionScheme::global_roulette},
-                                             {"random_search", SelectionScheme::random_search}});
-    prob("survival_threshold", c.survival_threshold);
-    whole("species_elitism", c.species_elitism, 0, 100000);
-    whole("elitism_min_species_size", c.elitism_min_species_size, 0, 100000);
-    whole("stagnation_generations", c.stagnation_generations, 0, 1000000);
-    prob("mutation_only_fraction", c.mutation_only_fraction);
-    prob("interspecies_mating", c.interspecies_mating);
-    c.crossover_rule = r.choice<CrossoverRule>("crossover_rule", c.crossover_rule,
-                                               {{"fitter", CrossoverRule::fitter}, {"union", CrossoverRule::union_}});
-    c.crossover_weight_mutation = r.flag("crossover_weight_mutation", c.crossover_weight_mutation);
-    prob("disabled_gene_inherit_disabled", c.disabled_gene_inherit_disabled);
-    c.weight_mutation = r.choice<WeightMutationMode>(
-        "weight_mutation", c.weight_mutation,
-        {{"gaussian", WeightMutationMode::gaussian}, {"blend", WeightMutationMode::blend}});
-    prob("weight_mutation_genome_rate", c.weight_mutation_genome_rate);
-    prob("weight_mutation_connection_rate", c.weight_mutation_connection_rate);
-    c.perturb_power = r.number("perturb_power", c.perturb_power, 0, 1e3);
-    prob("reset_rate", c.reset_rate);
-    prob("blend_keep", c.blend_keep);
-    c.weight_limit = r.number("weight_limit", c.weight_limit, 0, 1e6);
-    c.init_range = r.number("init_range", c.init_range, 0, 1e6);
-    prob("add_node_small", c.add_node_small);
-    prob("add_node_large", c.add_node_large);
-    prob("add_connection_small", c.add_connection_small);
-    prob("add_connection_large", c.add_connection_large);
-    whole("large_genome_connections", c.large_genome_connections, 0, 1000000);
-    whole("max_nodes", c.max_nodes, 1, kGenomeMaxNodes);
-    whole("max_connections", c.max_connections, 1, kGenomeMaxConnections);
-    prob("toggle_enable_rate", c.toggle_enable_rate);
-    if (const YAML::Node list = r.node("activations")) {
-      if (!list.IsSequence() || list.size() == 0)
-        r.fail("activations", "expected a non-empty list of activation functions");
-      c.activations.clear();
-      for (const auto& a : list) {
-        const auto f = activation_from_name(a.IsScalar() ? a.Scalar() : "");
-        if (!f)
-          r.fail("activations", "'" + (a.IsScalar() ? a.Scalar() : std::string()) + "' is not an activation function");
-        c.activations.push_back(*f);
-      }
-    }
-    prob("activation_mutation_rate", c.activation_mutation_rate);
-    c.activation_scope = r.choice<ActivationScope>("activation_scope", c.activation_scope,
-                                                   {{"hidden", ActivationScope::hidden},
-                                                    {"hidden_and_outputs", ActivationScope::hidden_and_outputs},
-                                                    {"all", ActivationScope::all}});
-    activation("input_activation", c.input_activation);
-    activation("output_activation", c.output_activation);
+    ReadNeatFields read{{r}};
+    visit_fields(read, c);
     r.finish();
     if (c.threshold_min > c.compatibility_threshold) r.fail("threshold_min", "is above compatibility_threshold");
   } catch (const config::ConfigError& e) {
     throw InvalidInput(e.what());  // one error type for evolution's callers
   }
   return c;
+}
+
+std::string neat_config_yaml(const NeatConfig& c) {
+  YAML::Node map(YAML::NodeType::Map);
+  WriteNeatFields write{{map}};
+  visit_fields(write, c);
+  YAML::Emitter out;
+  out << map;
+  return std::string(out.c_str()) + "\n";
 }
 
 NeatConfig load_neat_config(const std::filesystem::path& file) {

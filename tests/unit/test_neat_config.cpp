@@ -55,7 +55,8 @@ TEST(NeatConfig, ErrorsNameTheKey) {
   EXPECT_NE(error_of("population_size: 10.5").find("key 'population_size': expected a whole number"),
             std::string::npos);
   EXPECT_NE(error_of("selection: tournament").find("key 'selection': 'tournament' is not one of"), std::string::npos);
-  EXPECT_NE(error_of("activations: [sigmoid, relu]").find("'relu' is not an activation function"), std::string::npos);
+  EXPECT_NE(error_of("activations: [sigmoid, relu]").find("key 'activations': 'relu' is not one of abs, cosine"),
+            std::string::npos);
   EXPECT_NE(error_of("add_node_small: lots").find("expected a number, got 'lots'"), std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("expected a mapping"), std::string::npos);
   EXPECT_NE(error_of("generations: 0").find("key 'generations': value 0 is outside [1, 1000000]"), std::string::npos);
@@ -75,4 +76,32 @@ TEST(NeatConfig, ARepeatedKeyOrAnEmptyFileIsAnError) {
       << "an empty NEAT config was accepted";
   EXPECT_THAT([&] { load_neat_config(::testing::TempDir()); }, ThrowsMessage<InvalidInput>(HasSubstr("is a directory")))
       << "a directory was read as a config";
+}
+
+TEST(NeatConfig, EveryShippedConfigWritesAndReadsBackToTheSameParameters) {
+  for (const char* name : {"paper.yaml", "paper-code.yaml", "standard.yaml"}) {
+    const NeatConfig c = load_neat_config(kConfigs + name);
+    const std::string yaml = neat_config_yaml(c);
+    EXPECT_EQ(parse_neat_config(yaml, name), c) << name << ":\n" << yaml;
+    EXPECT_EQ(neat_config_yaml(parse_neat_config(yaml, name)), yaml) << "the written form is canonical";
+  }
+  EXPECT_EQ(parse_neat_config(neat_config_yaml(NeatConfig{})), NeatConfig{});
+}
+
+TEST(NeatConfig, TheWrittenFormHoldsEveryFieldOnceAndAChangedFieldShows) {
+  NeatConfig c;
+  const std::string yaml = neat_config_yaml(c);
+  for (const char* key : {"population_size:", "distance_weights: mean", "activations:", "output_activation: sigmoid",
+                          "max_connections:", "toggle_enable_rate: 0"}) {
+    EXPECT_NE(yaml.find(key), std::string::npos) << key << " in\n" << yaml;
+    EXPECT_EQ(yaml.find(key), yaml.rfind(key)) << key << " twice in\n" << yaml;
+  }
+  c.activations = {Activation::sine, Activation::gaussian};
+  c.crossover_rule = CrossoverRule::union_;
+  c.perturb_power = 0.1;
+  const std::string changed = neat_config_yaml(c);
+  EXPECT_NE(changed.find("crossover_rule: union"), std::string::npos) << changed;
+  EXPECT_NE(changed.find("- sine\n  - gaussian"), std::string::npos) << changed;
+  EXPECT_EQ(parse_neat_config(changed).perturb_power, 0.1) << "a double survives exactly";
+  EXPECT_EQ(parse_neat_config(changed), c);
 }

@@ -54,9 +54,22 @@ TEST(StudyResume, ChangedConfigsAreRefusedByFile) {
       ThrowsMessage<taugait::BadInput>(HasSubstr("was begun with other configs (sim/bullet.yaml changed since)")));
 }
 
-TEST(StudyResume, ChangedNeatParametersAreRefused) {
+TEST(StudyResume, ChangedNeatParametersAreRefusedButNotAComment) {
   const BegunStudy s("resume_neat");
-  s.append(s.plan.neat_config, "# even a comment: the NEAT file is hashed as bytes\n");
+  // The parameters are hashed as read: a comment or another spelling of a value is no change.
+  s.append(s.plan.neat_config, "# a note\n");
+  EXPECT_TRUE(ex::check_resumable(s.dir, s.plan, "abc", false).empty());
+  s.append(s.plan.neat_config, "toggle_enable_rate: 0.5\n");
+  EXPECT_THAT([&] { ex::check_resumable(s.dir, s.plan, "abc", false); },
+              ThrowsMessage<taugait::BadInput>(HasSubstr("was begun with other NEAT parameters")));
+}
+
+TEST(StudyResume, AStudyThatRecordedTheNeatFilesBytesIsComparedByBytes) {
+  BegunStudy s("resume_neat_bytes");
+  s.plan.neat_config_hash = ex::neat_config_hash(s.plan.neat_config, "fnv1a64:0000000000000000");
+  ASSERT_EQ(s.plan.neat_config_hash.rfind("fnv1a64:", 0), 0u) << s.plan.neat_config_hash;
+  EXPECT_TRUE(ex::check_resumable(s.dir, s.plan, "abc", false).empty());
+  s.append(s.plan.neat_config, "# even a comment: this form hashes the file's bytes\n");
   EXPECT_THAT([&] { ex::check_resumable(s.dir, s.plan, "abc", false); },
               ThrowsMessage<taugait::BadInput>(HasSubstr("was begun with other NEAT parameters")));
 }
@@ -81,9 +94,13 @@ TEST(StudyResume, AnOlderFingerprintIsNotComparedAndSaysSo) {
 TEST(StudyResume, TheNeatHashKeepsTheFormItIsComparedWith) {
   const BegunStudy s("resume_hash_form");
   const std::string now = ex::neat_config_hash(s.plan.neat_config);
-  ASSERT_EQ(now.rfind("fnv1a64:", 0), 0u) << now;
-  EXPECT_EQ(now.size(), 8u + 16u);
+  ASSERT_EQ(now.rfind(ex::kNeatValuesHash, 0), 0u) << now;
+  EXPECT_EQ(now.size(), ex::kNeatValuesHash.size() + 16u);
+  const std::string bytes = ex::neat_config_hash(s.plan.neat_config, "fnv1a64:0123456789abcdef");
+  ASSERT_EQ(bytes.rfind("fnv1a64:", 0), 0u) << bytes;
+  EXPECT_EQ(bytes.size(), 8u + 16u);
+  EXPECT_NE(bytes.substr(8), now.substr(now.size() - 16)) << "the bytes and the values hash differently";
   const std::string legacy = ex::neat_config_hash(s.plan.neat_config, "0123456789abcdef");
   EXPECT_EQ(legacy.size(), 16u);
-  EXPECT_NE(legacy, now.substr(8)) << "the legacy basis gives another hash";
+  EXPECT_NE(legacy, bytes.substr(8)) << "the legacy basis gives another hash";
 }

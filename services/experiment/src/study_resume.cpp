@@ -5,13 +5,17 @@
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/errors/errors.hpp>
+#include <taugait/evolution/neat_config.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 
 namespace taugait::experiment {
 
 std::string neat_config_hash(const std::string& path, const std::string& like) {
+  if (like.empty() || like.starts_with(kNeatValuesHash))
+    return fmt::format("{}{:016x}", kNeatValuesHash,
+                       config::fnv1a64(evolution::neat_config_yaml(evolution::load_neat_config(path))));
   const std::string text = config::read_input_file_or_throw<BadInput>(path, config::kMaxConfigBytes, "NEAT config");
-  const bool legacy = !like.empty() && like.find(':') == std::string::npos;
+  const bool legacy = like.find(':') == std::string::npos;
   if (legacy) return fmt::format("{:016x}", config::fnv1a64(text, config::kLegacyBasis));
   return fmt::format("fnv1a64:{:016x}", config::fnv1a64(text));
 }

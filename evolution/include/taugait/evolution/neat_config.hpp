@@ -102,5 +102,8 @@ struct NeatConfig {
 
 NeatConfig load_neat_config(const std::filesystem::path& file);
 NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin = "(string)");
+// Every parameter as YAML, one `key: value` per field in the loader's order (doubles exact), so
+// parse_neat_config(neat_config_yaml(c)) == c: the canonical form that hashes the parameters.
+std::string neat_config_yaml(const NeatConfig& c);
 
 }  // namespace taugait::evolution

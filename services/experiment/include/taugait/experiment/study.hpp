@@ -27,7 +27,8 @@ struct StudyPlan {
   // What the runs were made with, recorded when the study began (empty in older study files):
   std::string source_commit;      // git commit of the source tree ("-dirty" with local changes)
   std::string setup_fingerprint;  // gait::setup_fingerprint of config_dir
-  std::string neat_config_hash;   // "fnv1a64:<16 hex>" of the NEAT parameters file (older: 16 hex, legacy basis)
+  std::string
+      neat_config_hash;  // experiment::neat_config_hash of the NEAT parameters (older forms: of the file's bytes)
 };
 
 struct StudyRun {

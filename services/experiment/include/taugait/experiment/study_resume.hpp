@@ -5,15 +5,20 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <taugait/experiment/study.hpp>
 
 namespace taugait::experiment {
 
-// "fnv1a64:<16 hex digits>" of a NEAT parameters file's bytes. With `like` of the older form
-// (16 hex digits alone, the legacy FNV basis), the hash in that form. BadInput for an unreadable
-// file.
+// The NEAT parameters' hash a study records: "neat-values:fnv1a64:<16 hex digits>", FNV-1a 64 of
+// the parameters as this binary reads them (evolution::neat_config_yaml of the parsed file), so a
+// comment, the keys' order or another spelling of a value (0.50 for 0.5) is no change, and a
+// default that changed is. With `like` of an older form, the hash in that form: "fnv1a64:<16 hex>"
+// of the file's bytes, or 16 hex digits alone (the legacy FNV basis). BadInput for an unreadable
+// or invalid file.
+inline constexpr std::string_view kNeatValuesHash = "neat-values:fnv1a64:";
 std::string neat_config_hash(const std::string& path, const std::string& like = "");
 
 // Checks `plan` (the study.yaml of `study_dir`) against the configs as they are now and against
