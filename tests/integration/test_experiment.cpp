@@ -2,6 +2,7 @@
 // 3 generations x 8 genomes) through worker processes over DDS must leave every CSV, figure and
 // report section; an interrupted study resumed must equal the uninterrupted one; `experiment
 // analyze` must recompute the same analysis; and a second study into the same directory is refused.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -10,6 +11,8 @@
 #include <map>
 #include <sstream>
 #include <thread>
+
+#include <yaml-cpp/yaml.h>
 
 #include <taugait/evolution/substrate.hpp>
 
@@ -255,8 +258,8 @@ TEST_F(Experiment, AblationScoresEveryTauChampionsDelaysEvolvedZeroedShuffledAnd
     EXPECT_GE(std::stod(cells[6]), 0.0) << line;
   }
   // 2 tau runs x 2 physics (the study's steps per tick and 6) x (1 + 1 + 3 + 2) rows.
-  const std::string bullet = read_text(*dir_ / "configs" / "sim" / "bullet.yaml");
-  const std::string study_substeps = std::to_string(std::stoi(bullet.substr(bullet.find("\nsubsteps:") + 10)));
+  const std::string study_substeps =
+      YAML::LoadFile((*dir_ / "configs" / "sim" / "bullet.yaml").string())["substeps"].as<std::string>();
   ASSERT_NE(study_substeps, "6");
   for (const char* run : {"1", "2"})
     for (const std::string& substeps : {study_substeps, std::string("6")}) {
@@ -268,8 +271,8 @@ TEST_F(Experiment, AblationScoresEveryTauChampionsDelaysEvolvedZeroedShuffledAnd
     }
   // The evolved delays at the study's physics score what the run recorded for its champion.
   for (const char* run : {"1", "2"}) {
-    const std::string champion = read_text(*dir_ / (std::string("tau-hyperneat-") + run) / "champion.genome.yaml");
-    const double recorded = std::stod(champion.substr(champion.find("fitness: ") + 9));
+    const fs::path champion = *dir_ / (std::string("tau-hyperneat-") + run) / "champion.genome.yaml";
+    const double recorded = YAML::LoadFile(champion.string())["info"]["fitness"].as<double>();
     EXPECT_DOUBLE_EQ(std::stod(evolved[std::string(run) + " " + study_substeps]), recorded) << champion;
   }
   EXPECT_EQ(ablate(), csv) << "the same seed gives the same draws and scores";
@@ -282,9 +285,10 @@ TEST_F(Experiment, AblationScoresEveryTauChampionsDelaysEvolvedZeroedShuffledAnd
 
 TEST_F(Experiment, AStudyRecordsItsSetUpAndRunsUnderOtherConfigsCannotJoinIt) {
   ASSERT_EQ(status_, 0) << *err_;
-  const std::string plan = read_text(*dir_ / "study.yaml");
-  for (const char* key : {"source_commit: ", "setup_fingerprint: ", "neat_config_hash: "})
-    EXPECT_NE(plan.find(key), std::string::npos) << key << "\n" << plan;
+  const YAML::Node plan = YAML::LoadFile((*dir_ / "study.yaml").string());
+  EXPECT_THAT(plan["source_commit"].as<std::string>(), ::testing::MatchesRegex("[0-9a-f]{40}(-dirty)?")) << plan;
+  EXPECT_EQ(plan["setup_fingerprint"].as<std::string>().rfind("fp3 robot/quadratot.urdf=", 0), 0u) << plan;
+  EXPECT_EQ(plan["neat_config_hash"].as<std::string>().rfind("neat-values:fnv1a64:", 0), 0u) << plan;
   // The study keeps its own copy of the configs: a change to the base configs does not reach it,
   // a change to its copy stops it.
   const fs::path configs = fresh("configs_copy"), d = fresh("setup_change");
@@ -324,11 +328,11 @@ TEST_F(Experiment, AStudyBegunByAnotherBinaryResumesOnlyWhenAllowedAndEachRunRec
                    "--allow-other-binary"});
   ASSERT_EQ(finish(allowed), 0) << allowed.err();
   // The run itself was begun and resumed by this binary: two sessions, neither of another binary.
-  const std::string run = read_text(d / "hyperneat-1" / "run.yaml");
-  std::size_t sessions = 0;
-  for (auto p = run.find("- commit: "); p != std::string::npos; p = run.find("- commit: ", p + 1)) ++sessions;
-  EXPECT_EQ(sessions, 2u) << run;
-  EXPECT_EQ(run.find("other_binary"), std::string::npos) << run;
+  const YAML::Node run = YAML::LoadFile((d / "hyperneat-1" / "run.yaml").string());
+  ASSERT_EQ(run["sessions"].size(), 2u) << run;
+  EXPECT_EQ(run["sessions"][0]["commit"].as<std::string>(), run["sessions"][1]["commit"].as<std::string>()) << run;
+  EXPECT_NE(run["sessions"][1]["commit"].as<std::string>(), "0123456789abcdef0123456789abcdef01234567") << run;
+  EXPECT_FALSE(run["other_binary"]) << run;
   // The report names every run whose sessions are not the study's commit.
   const std::string report = read_text(d / "report.md");
   EXPECT_NE(report.find("- 0 of 2 runs with session records were computed in every session by the study's commit "
@@ -385,10 +389,10 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
   Process p({taugait::test::taugait_bin(), "experiment", "run", name, "--runs", "1", "--generations", "2",
              "--population", "6", "--workers", "2", "--out", d.string()});
   ASSERT_EQ(finish(p), 0) << p.err();
-  const std::string plan = read_text(d / "study.yaml");
-  EXPECT_NE(plan.find("name: " + name), std::string::npos) << plan;
-  EXPECT_NE(plan.find("config_dir: configs"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("primary_endpoint: "), std::string::npos) << plan;
+  const YAML::Node plan = YAML::LoadFile((d / "study.yaml").string());
+  EXPECT_EQ(plan["name"].as<std::string>(), name) << plan;
+  EXPECT_EQ(plan["config_dir"].as<std::string>(), "configs") << plan;
+  EXPECT_FALSE(plan["primary_endpoint"].as<std::string>().empty()) << plan;
   EXPECT_EQ(read_text(d / "configs" / "experiment.yaml"),
             read_text(fs::path(TAUGAIT_SOURCE_DIR) / "configs" / "experiments" / (name + ".yaml")));
   const std::string report = read_text(d / "report.md");
