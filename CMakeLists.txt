@@ -62,6 +62,7 @@ add_subdirectory(common)
 add_subdirectory(evolution)
 add_subdirectory(sim)
 add_subdirectory(hardware)
+add_subdirectory(libs)
 add_subdirectory(services)
 
 if(TAUGAIT_BUILD_BENCH)

@@ -25,7 +25,7 @@ PEERS = {  # allowed arrows within a layer: (from, to)
 }
 # The top-level folders, lowest first: an arrow from one folder to another points to a lower one
 # (the cores of one rank know nothing of each other).
-FOLDERS = {"idl": 0, "common": 0, "evolution": 1, "sim": 1, "hardware": 1, "services": 2}
+FOLDERS = {"idl": 0, "common": 0, "evolution": 1, "sim": 1, "hardware": 1, "libs": 2, "services": 3}
 INCLUDE = re.compile(r'#include\s*[<"]taugait/([a-z_]+)/')
 
 

@@ -13,7 +13,7 @@ tidy=$(command -v run-clang-tidy || command -v run-clang-tidy-14) || {
   echo "tidy.sh: run-clang-tidy is not installed (apt-get install clang-tidy)" >&2
   exit 2
 }
-files=${1:-"^$PWD/(common|evolution|sim|hardware|services)/.*\\.cpp\$"}
+files=${1:-"^$PWD/(common|evolution|sim|hardware|libs|services)/.*\\.cpp\$"}
 # -Wno-unknown-warning-option: the compile commands are GCC's (-Wno-restrict is GCC's alone).
 # -Wno-conversion: clang's -Wconversion also means -Wsign-conversion; GCC's build enforces its own.
 status=0

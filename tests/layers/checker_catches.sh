@@ -1,7 +1,8 @@
 #!/bin/bash
 # scripts/check_layers.py fails, naming the file, on each kind of wrong arrow: a lower layer
-# including a higher one, a core folder including another core, and a cycle. A checker that
-# passed everything would pass the real tree too; this is what keeps it honest.
+# including a higher one, a core folder including another core, libs/ including from services/,
+# and a cycle. A checker that passed everything would pass the real tree too; this is what keeps
+# it honest.
 set -u
 check=$1
 tmp=$(mktemp -d)
@@ -21,8 +22,8 @@ base() {  # a tree that passes
   component "$tmp/t" idl msg
   component "$tmp/t" evolution evolution config
   component "$tmp/t" sim sim robot config
-  component "$tmp/t" services/dds dds msg
-  component "$tmp/t" services/gait gait evolution sim dds
+  component "$tmp/t" libs/dds dds msg
+  component "$tmp/t" libs/gait gait evolution sim dds
   component "$tmp/t" services/cli cli gait
 }
 expect() {  # exit text
@@ -37,8 +38,10 @@ base; echo "#include <taugait/dds/dds.hpp>" >> "$tmp/t/common/robot/include/taug
 expect 1 "robot (layer 0) includes dds (layer 1)"
 base; echo "#include <taugait/evolution/evolution.hpp>" >> "$tmp/t/sim/include/taugait/sim/sim.hpp"
 expect 1 "folder sim/ includes evolution from folder evolution/"
-base; echo "#include <taugait/cli/cli.hpp>" >> "$tmp/t/services/gait/include/taugait/gait/gait.hpp"
+base; echo "#include <taugait/cli/cli.hpp>" >> "$tmp/t/libs/gait/include/taugait/gait/gait.hpp"
 expect 1 "gait (layer 2) includes cli (layer 4)"
+base; component "$tmp/t" services/robot_dds robot_dds dds; component "$tmp/t" libs/experiment experiment robot_dds
+expect 1 "folder libs/ includes robot_dds from folder services/"
 base; component "$tmp/t" services/topic topic dds; echo "#include <taugait/topic/topic.hpp>" >> "$tmp/t/services/cli/include/taugait/cli/cli.hpp"
 expect 0 "no cycle"
 echo "the checker passes a good tree and names each wrong arrow"

@@ -10,7 +10,7 @@
 
   On Debian's Fast DDS 2.9.1 these kinds alone do not stop a forgery: 2.9.1 takes a clear
   (unwrapped) submessage on a protected endpoint. Every secured taugait participant therefore
-  drops such submessages before Fast DDS sees them (services/dds, RtpsGuard), which relies on
+  drops such submessages before Fast DDS sees them (libs/dds, RtpsGuard), which relies on
   every topic rule here having metadata protection; `taugait security check` refuses a rule
   with NONE, and data protection SIGN, which 2.9.1 delivers no sample of. docs/security.md
   says what holds and what an observer still learns: SPDP (participant GUIDs, names and

@@ -14,7 +14,7 @@ foreach(f IN LISTS msg_files)
   string(APPEND defs "    {\"${name}\", R\"msg(${text})msg\"},\n")
 endforeach()
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/taugait_msg_definitions.hpp)
-file(CONFIGURE OUTPUT ${generated} CONTENT "// Generated from ros/taugait_msgs/msg/*.msg by services/recording/CMakeLists.txt.
+file(CONFIGURE OUTPUT ${generated} CONTENT "// Generated from ros/taugait_msgs/msg/*.msg by libs/recording/CMakeLists.txt.
 #pragma once
 #include <map>
 #include <string_view>
