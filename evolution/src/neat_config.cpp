@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <taugait/config/field_reader.hpp>
-#include <taugait/config/field_visitor.hpp>
 #include <taugait/config/input_file.hpp>
 
 #include <concepts>
@@ -15,46 +14,11 @@
 
 #include <taugait/evolution/errors.hpp>
 
+#include "field_visitors.hpp"
+
 namespace taugait::evolution {
 
 namespace {
-
-// The visitors of config/field_visitor.hpp, with what NEAT's fields need beyond them: counts
-// (unsigned) and a non-empty list of choices (the activation functions).
-struct ReadNeatFields : config::ReadFields {
-  void count(const char* key, std::uint32_t& field, int lo, int hi) {
-    field = static_cast<std::uint32_t>(reader.integer(key, static_cast<int>(field), lo, hi));
-  }
-  template <class E>
-  void choices(const char* key, std::vector<E>& field, const std::map<std::string, E>& options) {
-    const YAML::Node list = reader.node(key);
-    if (!list) return;
-    if (!list.IsSequence() || list.size() == 0) reader.fail(key, "expected a non-empty list");
-    field.clear();
-    for (const auto& n : list) {
-      const std::string s = n.IsScalar() ? n.Scalar() : "";
-      const auto it = options.find(s);
-      if (it == options.end()) {
-        std::string known;
-        for (const auto& [name, value] : options) known += (known.empty() ? "" : ", ") + name;
-        reader.fail(key, "'" + s + "' is not one of " + known);
-      }
-      field.push_back(it->second);
-    }
-  }
-};
-
-struct WriteNeatFields : config::WriteFields {
-  void count(const char* key, std::uint32_t field, int, int) { map[key] = field; }
-  template <class E>
-  void choices(const char* key, const std::vector<E>& field, const std::map<std::string, E>& options) {
-    YAML::Node list(YAML::NodeType::Sequence);
-    for (const E f : field)
-      for (const auto& [name, value] : options)
-        if (value == f) list.push_back(name);
-    map[key] = list;
-  }
-};
 
 const std::map<std::string, Activation>& activation_names() {
   static const std::map<std::string, Activation> names = [] {
@@ -145,7 +109,7 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
   NeatConfig c;
   try {
     config::FieldReader r(root, origin);
-    ReadNeatFields read{{r}};
+    ReadEvolutionFields read{{r}};
     visit_fields(read, c);
     r.finish();
     if (c.threshold_min > c.compatibility_threshold) r.fail("threshold_min", "is above compatibility_threshold");
@@ -157,7 +121,7 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
 
 std::string neat_config_yaml(const NeatConfig& c) {
   YAML::Node map(YAML::NodeType::Map);
-  WriteNeatFields write{{map}};
+  WriteEvolutionFields write{{map}};
   visit_fields(write, c);
   YAML::Emitter out;
   out << map;

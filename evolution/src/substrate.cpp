@@ -7,14 +7,19 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <concepts>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <taugait/config/field_reader.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
+
+#include "field_visitors.hpp"
 
 namespace taugait::evolution {
 
@@ -97,6 +102,27 @@ std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& o
   return cells;
 }
 
+// SubstrateLayout's scalar fields, each listed once: the reader and format_substrate_layout visit
+// this list (in the order the written file shows them). The layers are lists of cells, read by
+// parse_layer and written by format_layer.
+template <class Visitor, class L>
+requires std::same_as<std::remove_const_t<L>, SubstrateLayout>
+void visit_scalar_fields(Visitor& v, L& l) {
+  v.number("weight_threshold", l.weight_threshold, 0, 0.999);
+  v.number("max_weight", l.max_weight, 0, 1e3);
+  v.count("max_delay_ticks", l.max_delay_ticks, 0, 1000);
+  v.number("leak_ticks", l.leak_ticks, 1, 1e4);
+  v.number("tick_rate", l.tick_rate, 1, 1e5);
+  v.number("gait_frequency", l.gait_frequency, 0, 1e3);
+  v.flag("oscillator", l.oscillator);
+  v.flag("add_distance_input", l.add_distance_input);
+  v.flag("squash_inputs", l.squash_inputs);
+}
+
+// A member added to SubstrateLayout must join the list above (or be a layer): its size (x86-64)
+// with the fields listed.
+static_assert(sizeof(SubstrateLayout) == 128, "SubstrateLayout changed: list the new field in visit_scalar_fields");
+
 double scale_weight(double w, double threshold, double max_weight) {
   // Linear map of (threshold, 1] -> (0, max] and [-1, -threshold) -> [-max, 0).
   return w > 0 ? max_weight * (w - threshold) / (1 - threshold) : -max_weight * (-w - threshold) / (1 - threshold);
@@ -108,16 +134,8 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
   SubstrateLayout l;
   try {
     config::FieldReader r(config::load_text(yaml, origin), origin);
-    l.weight_threshold = r.number("weight_threshold", l.weight_threshold, 0, 0.999);
-    l.max_weight = r.number("max_weight", l.max_weight, 0, 1e3);
-    l.max_delay_ticks =
-        static_cast<std::uint32_t>(r.integer("max_delay_ticks", static_cast<int>(l.max_delay_ticks), 0, 1000));
-    l.leak_ticks = r.number("leak_ticks", l.leak_ticks, 1, 1e4);
-    l.tick_rate = r.number("tick_rate", l.tick_rate, 1, 1e5);
-    l.gait_frequency = r.number("gait_frequency", l.gait_frequency, 0, 1e3);
-    l.add_distance_input = r.flag("add_distance_input", l.add_distance_input);
-    l.squash_inputs = r.flag("squash_inputs", l.squash_inputs);
-    l.oscillator = r.flag("oscillator", l.oscillator);
+    ReadEvolutionFields read{{r}};
+    visit_scalar_fields(read, l);
     l.inputs = parse_layer(r.node("inputs"), origin, "inputs");
     l.hidden = parse_layer(r.node("hidden"), origin, "hidden");
     l.outputs = parse_layer(r.node("outputs"), origin, "outputs");
@@ -138,6 +156,14 @@ std::string shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
+// Writes each visited field as a `key: value` line, numbers as their shortest exact text.
+struct FormatFields {
+  std::ostringstream& out;
+  void number(const char* key, double field, double, double) { out << key << ": " << shortest(field) << "\n"; }
+  void count(const char* key, std::uint32_t field, int, int) { out << key << ": " << field << "\n"; }
+  void flag(const char* key, bool field) { out << key << ": " << (field ? "true" : "false") << "\n"; }
+};
+
 void format_layer(std::ostringstream& out, const char* key, const std::vector<SubstrateCell>& cells) {
   out << key << ":\n";
   for (const SubstrateCell& c : cells) {
@@ -154,12 +180,9 @@ std::string format_substrate_layout(const SubstrateLayout& l, const std::string&
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) out << (line.empty() ? "#" : "# " + line) << "\n";
   if (!header.empty()) out << "\n";
-  out << "weight_threshold: " << shortest(l.weight_threshold) << "\nmax_weight: " << shortest(l.max_weight)
-      << "\nmax_delay_ticks: " << l.max_delay_ticks << "\nleak_ticks: " << shortest(l.leak_ticks)
-      << "\ntick_rate: " << shortest(l.tick_rate) << "\ngait_frequency: " << shortest(l.gait_frequency)
-      << "\noscillator: " << (l.oscillator ? "true" : "false")
-      << "\nadd_distance_input: " << (l.add_distance_input ? "true" : "false")
-      << "\nsquash_inputs: " << (l.squash_inputs ? "true" : "false") << "\n\n";
+  FormatFields format{out};
+  visit_scalar_fields(format, l);
+  out << "\n";
   format_layer(out, "inputs", l.inputs);
   format_layer(out, "hidden", l.hidden);
   format_layer(out, "outputs", l.outputs);
