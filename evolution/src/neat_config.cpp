@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/field_visitor.hpp>
 #include <taugait/config/input_file.hpp>
 
 #include <concepts>
@@ -13,8 +14,6 @@
 #include <vector>
 
 #include <taugait/evolution/errors.hpp>
-
-#include "field_visitors.hpp"
 
 namespace taugait::evolution {
 
@@ -109,7 +108,7 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
   NeatConfig c;
   try {
     config::FieldReader r(root, origin);
-    ReadEvolutionFields read{{r}};
+    config::ReadFields read{r};
     visit_fields(read, c);
     r.finish();
     if (c.threshold_min > c.compatibility_threshold) r.fail("threshold_min", "is above compatibility_threshold");
@@ -121,7 +120,7 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
 
 std::string neat_config_yaml(const NeatConfig& c) {
   YAML::Node map(YAML::NodeType::Map);
-  WriteEvolutionFields write{{map}};
+  config::WriteFields write{map};
   visit_fields(write, c);
   YAML::Emitter out;
   out << map;

@@ -16,10 +16,9 @@
 #include <type_traits>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/field_visitor.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
-
-#include "field_visitors.hpp"
 
 namespace taugait::evolution {
 
@@ -134,7 +133,7 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
   SubstrateLayout l;
   try {
     config::FieldReader r(config::load_text(yaml, origin), origin);
-    ReadEvolutionFields read{{r}};
+    config::ReadFields read{r};
     visit_scalar_fields(read, l);
     l.inputs = parse_layer(r.node("inputs"), origin, "inputs");
     l.hidden = parse_layer(r.node("hidden"), origin, "hidden");

@@ -36,6 +36,9 @@ class FieldReader {
   std::string text(const std::string& key, const std::string& fallback);
   template <class E>
   E choice(const std::string& key, E fallback, const std::map<std::string, E>& options);
+  // `n` (a value under `key`, e.g. a list entry) as one of `options`; fails naming them otherwise.
+  template <class E>
+  E choice_of(const std::string& key, const YAML::Node& n, const std::map<std::string, E>& options) const;
   // The raw node (marked as read), or an undefined node when absent.
   YAML::Node node(const std::string& key);
   bool has(const std::string& key) const { return map_[key].IsDefined(); }
@@ -53,7 +56,11 @@ class FieldReader {
 template <class E>
 E FieldReader::choice(const std::string& key, E fallback, const std::map<std::string, E>& options) {
   const YAML::Node n = node(key);
-  if (!n) return fallback;
+  return n ? choice_of(key, n, options) : fallback;
+}
+
+template <class E>
+E FieldReader::choice_of(const std::string& key, const YAML::Node& n, const std::map<std::string, E>& options) const {
   const std::string s = n.IsScalar() ? n.Scalar() : "";
   auto it = options.find(s);
   if (it == options.end()) {
