@@ -525,6 +525,10 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     EXPECT_NE(report.find("| τ-HyperNEAT vs HyperNEAT | secondary |"), std::string::npos) << report;
     const std::string arms = read_text(d / "analysis" / "arm_comparisons.csv");
     EXPECT_EQ(std::count(arms.begin(), arms.end(), '\n'), 4) << arms;  // header + three comparisons
+    // Every arm's runs are counted, and the physics named is the study's own (800 Hz), not a constant.
+    EXPECT_NE(report.find("Finished runs analysed: 1 τ-zero, 1 τ-HyperNEAT, 1 HyperNEAT.\n"), std::string::npos)
+        << report;
+    EXPECT_NE(report.find("Bullet 3.24 (double precision, 800 Hz)"), std::string::npos) << report;
   } else if (name == "paper-code") {
     EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
               std::string::npos);

@@ -238,7 +238,9 @@ void write_wall_time(Report& r, const StudyTiming& timing) {
   } else {
     r.md << "No timing recorded (timing.yaml is missing).\n\n";
   }
-  r.md << fmt::format("Finished runs analysed: {} {}, {} {}.\n\n", runs_of(r.a, r.H), r.LH, runs_of(r.a, r.T), r.LT);
+  std::vector<std::string> per_arm;
+  for (const auto& m : r.p.methods) per_arm.push_back(fmt::format("{} {}", runs_of(r.a, m), label(m)));
+  r.md << fmt::format("Finished runs analysed: {}.\n\n", fmt::join(per_arm, ", "));
 }
 
 // One row of the claims table, its cells computed; p is NaN for a row with no test.
@@ -587,10 +589,14 @@ void write_choices_table(Report& r) {
 void write_differences(Report& r) {
   r.md << "\n## What differs from the paper, and why\n\n";
   write_choices_table(r);
-  r.md << "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "
-          "3.24 (double precision, 480 Hz) with a URDF built from the robot's published dimensions, where masses, "
-          "inertias and friction are estimates (marked [E] in configs/robot/quadratot.urdf), and an explicit AX-12A "
-          "DC-motor model. Absolute distances and therefore F_d differ.\n";
+  // The physics rate is the study's own (its config copy), not the default's.
+  const sim::PhysicsParams physics = sim::load_physics_params(config::ConfigSet(r.p.config_dir).physics().string());
+  r.md << fmt::format(
+      "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "
+      "3.24 (double precision, {:g} Hz) with a URDF built from the robot's published dimensions, where masses, "
+      "inertias and friction are estimates (marked [E] in configs/robot/quadratot.urdf), and an explicit AX-12A "
+      "DC-motor model. Absolute distances and therefore F_d differ.\n",
+      r.tp.control_rate * physics.substeps);
   r.md << "- **Falls.** A trial in which a torso half touches the ground scores F = 0, as in the paper's code (any "
           "collision fails the trial). This pulls the population mean down; the paper does not say how many of its "
           "trials fell.\n";
@@ -599,8 +605,9 @@ void write_differences(Report& r) {
           "configs/neat/paper-code.yaml (add-link 0.0009, summed weight differences, roulette over the whole "
           "population, union crossover, blend weight mutation, no elitism); its identity-activation and back-link "
           "evaluation bugs are not reproduced.\n";
-  r.md << "- **Substrate layout.** Which grid cell carries which joint is not in the paper; ours mirrors the robot "
-          "seen from above (configs/substrate/quadratot.yaml).\n";
+  r.md << "- **Substrate layout.** Which grid cell carries which joint is not in the paper; ours lays the joints "
+          "out as the robot's (configs/substrate/quadratot.yaml), drawn as seen from below: read against the "
+          "URDF's frame it is the mirror image of the top view, and HyperNEAT's geometry is mirrored with it.\n";
   r.md << "- **Signals.** Figures 7 and 8 and the coordination metric use the commanded joint angles (the signals "
           "delivered to the motors, as in the paper's figures), not the measured ones; both are in "
           "analysis/signals/.\n";
