@@ -112,6 +112,7 @@ struct Report {
   std::string H, T, LH, LT, SH, ST;
   std::string last_gens;
   sim::TrialParams tp;
+  double physics_hz;  // the study's own physics rate (its config copy), not the default's
   bool capped, final_best, robust_primary;
   // With more than two arms and a primary endpoint this report tests: the first arm against each
   // other arm (The arms compared), computed once. Empty otherwise.
@@ -130,6 +131,8 @@ struct Report {
         SH(short_label(H)),
         ST(short_label(T)),
         tp(sim::load_trial_params(config::ConfigSet(p.config_dir).trial().string())),
+        physics_hz(tp.control_rate *
+                   sim::load_physics_params(config::ConfigSet(p.config_dir).physics().string()).substeps),
         capped(sim::max_plausible_fitness(tp) <= 10),
         final_best(p.primary_endpoint == "final_best"),
         robust_primary(p.primary_endpoint == "robust_top10") {
@@ -589,14 +592,12 @@ void write_choices_table(Report& r) {
 void write_differences(Report& r) {
   r.md << "\n## What differs from the paper, and why\n\n";
   write_choices_table(r);
-  // The physics rate is the study's own (its config copy), not the default's.
-  const sim::PhysicsParams physics = sim::load_physics_params(config::ConfigSet(r.p.config_dir).physics().string());
   r.md << fmt::format(
       "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "
       "3.24 (double precision, {:g} Hz) with a URDF built from the robot's published dimensions, where masses, "
       "inertias and friction are estimates (marked [E] in configs/robot/quadratot.urdf), and an explicit AX-12A "
       "DC-motor model. Absolute distances and therefore F_d differ.\n",
-      r.tp.control_rate * physics.substeps);
+      r.physics_hz);
   r.md << "- **Falls.** A trial in which a torso half touches the ground scores F = 0, as in the paper's code (any "
           "collision fails the trial). This pulls the population mean down; the paper does not say how many of its "
           "trials fell.\n";

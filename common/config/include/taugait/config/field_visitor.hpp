@@ -1,9 +1,9 @@
 // One field list per config struct, after Drake's Serialize(Archive*): a struct's fields are
 // named once, in a function template `visit_fields(visitor, params)` that calls
 // visitor.number / .integer / .count / .flag with (key, member, lower bound, upper bound) for each,
-// and .choice / .choices / .index_lists for the rest. The
-// loader, cache keys and writers are visitors, so a field added to the list is read, keyed and
-// written alike, and one left out of it is refused as an unknown key by the loader.
+// and .choice / .choices / .index_lists for the rest. The loader, cache keys and writers are
+// visitors, so a field added to the list is read, keyed and written alike, and one left out of
+// it is refused as an unknown key by the loader.
 #pragma once
 
 #include <cstdint>
