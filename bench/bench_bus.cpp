@@ -45,7 +45,7 @@ static void BusCycle(benchmark::State& state) {
   hardware::Ax12Bus bus(port, timing_at(static_cast<double>(state.range(0))));
   hardware::ServoRobot robot(bus, hardware::HardwareConfig{});
   robot.start();
-  robot::JointTargets t;
+  robot::JointTargets t = robot::zero_targets(robot::kQuadratotJoints);
   for (auto _ : state) {
     t.position[0] = t.position[0] > 0 ? -0.2 : 0.2;
     robot.write(t);
@@ -62,7 +62,7 @@ static void PlannedCycle(benchmark::State& state) {
   hardware::ServoRobot robot(bus, hardware::HardwareConfig{});
   robot.start();
   hardware::BusSupervisor supervisor(robot, std::chrono::steady_clock::now());
-  robot::JointTargets t;
+  robot::JointTargets t = robot::zero_targets(robot::kQuadratotJoints);
   for (auto _ : state) {
     t.position[0] = t.position[0] > 0 ? -0.2 : 0.2;
     const auto now = std::chrono::steady_clock::now();
@@ -190,7 +190,7 @@ static void XPlannedCycle(benchmark::State& state) {
   hardware::Protocol2Bus bus(port, t);
   hardware::HardwareConfig c;
   c.baud = baud;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < c.joint_count(); ++j) {
     c.joints[j].id = ids[j];
     c.joints[j].model = &robot::servo_model("XL430-W250");
   }
@@ -200,7 +200,7 @@ static void XPlannedCycle(benchmark::State& state) {
     return;
   }
   hardware::BusSupervisor supervisor(robot, std::chrono::steady_clock::now());
-  robot::JointTargets target;
+  robot::JointTargets target = robot::zero_targets(robot::kQuadratotJoints);
   std::size_t silent = 0;
   for (auto _ : state) {
     target.position[0] = target.position[0] > 0 ? -0.2 : 0.2;

@@ -32,7 +32,7 @@ namespace {
 
 // The pace of bench_sim: both sides half a period apart, knees a quarter period ahead.
 robot::JointArray pace(long tick) {
-  robot::JointArray q{};
+  robot::JointArray q(robot::kQuadratotJoints);
   const double t = static_cast<double>(tick) / 160.0, w = 2 * std::numbers::pi * 1.32;
   const double phase[4] = {0, 0, std::numbers::pi, std::numbers::pi};
   for (int l = 0; l < 4; ++l) {
@@ -112,7 +112,7 @@ struct MujocoTrial {
   mjModel* model = nullptr;
   mjData* data = nullptr;
   std::vector<mjtNum> settled_qpos, settled_qvel;
-  std::array<int, robot::kJointCount> qpos{}, dof{};
+  std::array<int, robot::kQuadratotJoints> qpos{}, dof{};
   int root = 0;
   const sim::SimSetup& setup;
 
@@ -124,7 +124,7 @@ struct MujocoTrial {
     std::filesystem::remove(file);
     if (!model) throw std::runtime_error(std::string("MuJoCo refused the model: ") + error);
     data = mj_makeData(model);
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
       const int id = mj_name2id(model, mjOBJ_JOINT, s.model.joints[j].name.c_str());
       qpos[j] = model->jnt_qposadr[id];
       dof[j] = model->jnt_dofadr[id];
@@ -133,7 +133,7 @@ struct MujocoTrial {
     // Settled once, as taugait's trials are: the zero pose held for settle_time.
     std::vector<sim::Ax12Model> servos = make_servos();
     const long settle = std::lround(s.trial.settle_time * s.trial.control_rate);
-    for (long t = 0; t < settle; ++t) tick(servos, robot::JointArray{});
+    for (long t = 0; t < settle; ++t) tick(servos, robot::JointArray(robot::kQuadratotJoints));
     settled_qpos.assign(data->qpos, data->qpos + model->nq);
     settled_qvel.assign(data->qvel, data->qvel + model->nv);
   }
@@ -149,9 +149,9 @@ struct MujocoTrial {
   }
 
   void tick(std::vector<sim::Ax12Model>& servos, const robot::JointArray& goal) {
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) servos[j].set_goal(goal[j]);
+    for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) servos[j].set_goal(goal[j]);
     for (int s = 0; s < setup.physics.substeps; ++s) {
-      for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
         data->qfrc_applied[dof[j]] = servos[j].torque(data->qpos[qpos[j]], data->qvel[dof[j]]);
       }
       mj_step(model, data);

@@ -23,7 +23,7 @@ const sim::SimSetup& base() {
 sim::Controller pace() {
   auto tick = std::make_shared<long>(0);
   return [tick](const robot::RobotState&) {
-    robot::JointArray q{};
+    robot::JointArray q(robot::kQuadratotJoints);
     const double t = static_cast<double>((*tick)++) / 160.0, w = 2 * std::numbers::pi * 1.32;
     const double phase[4] = {0, 0, std::numbers::pi, std::numbers::pi};
     for (int l = 0; l < 4; ++l) {
@@ -35,7 +35,7 @@ sim::Controller pace() {
 }
 
 sim::Controller standing() {
-  return [](const robot::RobotState&) { return robot::JointArray{}; };
+  return [](const robot::RobotState&) { return robot::JointArray(robot::kQuadratotJoints); };
 }
 
 void Trial(benchmark::State& state, bool walking) {

@@ -40,9 +40,9 @@ void BusSupervisor::plan_reads(Clock::time_point now) {
   next_plan_ = now + std::chrono::seconds(2);
   // Measured when the bus has answered; planned from the timing model before.
   const us measured = bus_.typical_transaction();
-  const us goals = bus_.expected_goal_write(robot::kJointCount);
+  const us goals = bus_.expected_goal_write(c_.joint_count());
   if (bus_.reads_all_at_once()) {  // one Sync Read for every servo, every cycle
-    const us all = measured.count() > 0 ? measured : bus_.expected_read(robot::kJointCount);
+    const us all = measured.count() > 0 ? measured : bus_.expected_read(c_.joint_count());
     if (!overrun_reported_ && all + goals > 0.8 * period_) {
       overrun_reported_ = true;
       events_.push_back({true, fmt::format("bus: one Sync Read of every servo takes {:.1f} ms, more than 80 % of the "
@@ -52,27 +52,28 @@ void BusSupervisor::plan_reads(Clock::time_point now) {
     return;
   }
   const us one_read = measured.count() > 0 ? measured : bus_.expected_read(1);
-  const std::size_t n = reads_per_cycle(period_, goals, one_read, robot::kJointCount);
+  const std::size_t n = reads_per_cycle(period_, goals, one_read, c_.joint_count());
   if (n == robot_.reads_per_cycle()) return;
   robot_.set_reads_per_cycle(n);
   const double cycle_ms = in_ms(period_);
-  if (n == robot::kJointCount) {
+  if (n == c_.joint_count()) {
     events_.push_back({false, fmt::format("bus: a READ takes {:.1f} ms: every servo is read each {:.0f} ms cycle",
                                           in_ms(one_read), cycle_ms)});
   } else {
-    const std::size_t cycles_per_reading = (robot::kJointCount + n - 1) / n;  // rounded up
+    const std::size_t cycles_per_reading = (c_.joint_count() + n - 1) / n;  // rounded up
     const double every = cycle_ms * static_cast<double>(cycles_per_reading);
     events_.push_back(
         {true, fmt::format("bus: a READ takes {:.1f} ms (adapter latency {:.0f} ms planned): {} of {} servos are read "
                            "per {:.0f} ms cycle, each every {:.0f} ms; goals still go out every cycle",
-                           in_ms(one_read), bus_.timing().adapter_latency_ms, n, robot::kJointCount, cycle_ms, every)});
+                           in_ms(one_read), bus_.timing().adapter_latency_ms, n, c_.joint_count(), cycle_ms, every)});
   }
 }
 
 robot::JointTargets BusSupervisor::crouch_targets(Clock::time_point now) const {
   robot::JointTargets t;
+  t.position = robot::JointArray(c_.joint_count());
   const double s = c_.crouch_time > 0 ? std::clamp(seconds(now - crouch_start_) / c_.crouch_time, 0.0, 1.0) : 1.0;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j)
+  for (std::size_t j = 0; j < c_.joint_count(); ++j)
     t.position[j] = crouch_from_[j] + (c_.crouch[j] - crouch_from_[j]) * s;
   return t;
 }
@@ -112,7 +113,7 @@ robot::RobotState BusSupervisor::cycle(Clock::time_point now, const robot::Joint
     }
   }
   if (mode_ == Mode::alarm) {
-    for (std::size_t j = 0; j < robot::kJointCount; ++j)
+    for (std::size_t j = 0; j < c_.joint_count(); ++j)
       if (robot_.phase(j) != ServoPhase::alarm) state_.error_flags[j] |= robot::flags::safety_hold;
   }
   const auto quiet = now - robot_.last_answer();
@@ -126,7 +127,8 @@ void BusSupervisor::crouch_and_stop(const robot::JointArray& from, const ServoRo
   const int steps = std::max(1, static_cast<int>(c_.crouch_time * c_.cycle_rate));
   for (int s = 1; s <= steps; ++s) {
     robot::JointTargets t;
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) t.position[j] = from[j] + (c_.crouch[j] - from[j]) * s / steps;
+    t.position = robot::JointArray(c_.joint_count());
+    for (std::size_t j = 0; j < c_.joint_count(); ++j) t.position[j] = from[j] + (c_.crouch[j] - from[j]) * s / steps;
     robot_.write(t);
     sleep(period_);
   }

@@ -258,17 +258,17 @@ std::string hardware_error_names(std::uint8_t bits) {
 HardwareConfig calibrate_offsets(Protocol2Bus& bus, const HardwareConfig& c) {
   HardwareConfig out = c;
   std::string silent;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < c.joint_count(); ++j) {
     const robot::ServoModel& m = *c.joints[j].model;
     const auto d = bus.read(c.joints[j].id, m.present_position.address, m.present_position.size);
     if (!d) {
-      silent += fmt::format("{}{} (servo {})", silent.empty() ? "" : ", ", robot::kJointNames[j], int(c.joints[j].id));
+      silent += fmt::format("{}{} (servo {})", silent.empty() ? "" : ", ", c.joint_name(j), int(c.joints[j].id));
       continue;
     }
     const double offset = -c.joints[j].direction * m.position_rad(static_cast<int>(protocol2::little_endian_value(*d)));
     if (std::fabs(offset) > 3.2)
       throw BusToolError(fmt::format("{}'s offset would be {:.3f} rad, beyond +-3.2 rad: is the horn mounted right?",
-                                     robot::kJointNames[j], offset));
+                                     c.joint_name(j), offset));
     out.joints[j].offset = offset + 0.0;
   }
   if (!silent.empty()) throw BusToolError("no answer from " + silent + ": nothing was written");
@@ -278,17 +278,17 @@ HardwareConfig calibrate_offsets(Protocol2Bus& bus, const HardwareConfig& c) {
 HardwareConfig calibrate_offsets(Ax12Bus& bus, const HardwareConfig& c) {
   HardwareConfig out = c;
   std::string silent;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < c.joint_count(); ++j) {
     const auto d = bus.read(c.joints[j].id, a::present_position, 2);
     if (!d) {
-      silent += fmt::format("{}{} (servo {})", silent.empty() ? "" : ", ", robot::kJointNames[j], int(c.joints[j].id));
+      silent += fmt::format("{}{} (servo {})", silent.empty() ? "" : ", ", c.joint_name(j), int(c.joints[j].id));
       continue;
     }
     // angle = direction * (units - 512) * k + offset = 0 in the zero pose
     const double offset = -c.joints[j].direction * robot::ax12::position_rad(word_at(*d, 0));
     if (std::fabs(offset) > 3.2)
       throw BusToolError(fmt::format("{}'s offset would be {:.3f} rad, beyond +-3.2 rad: is the horn mounted right?",
-                                     robot::kJointNames[j], offset));
+                                     c.joint_name(j), offset));
     out.joints[j].offset = offset + 0.0;  // + 0.0: no "-0" in the file
   }
   if (!silent.empty()) throw BusToolError("no answer from " + silent + ": nothing was written");

@@ -64,10 +64,13 @@ HardwareConfig load_hardware_config(const std::string& path) {
   c.overload_alarm_count = r.integer("overload_alarm_count", c.overload_alarm_count, 1, 1000);
   c.overload_alarm_window = r.number("overload_alarm_window", c.overload_alarm_window, 0.1, 3600);
   const YAML::Node joints = r.node("joints");
-  if (!joints || !joints.IsSequence() || joints.size() != robot::kJointCount)
-    r.fail("joints", "expected 9 joints in taugait's joint order");
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  if (!joints || !joints.IsSequence() || joints.size() < 1 || joints.size() > robot::kMaxJoints)
+    r.fail("joints", fmt::format("expected 1 to {} joints in the robot's joint order", robot::kMaxJoints));
+  c.joints = HardwareConfig::numbered_joints(joints.size());
+  c.crouch = robot::JointArray(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
     config::FieldReader jr(joints[j], path + ": joints[" + std::to_string(j) + "]");
+    c.joints[j].name = jr.text("name", "");
     c.joints[j].id = static_cast<std::uint8_t>(jr.integer("id", static_cast<int>(j), 0, 253));
     c.joints[j].offset = jr.number("offset", 0, -3.2, 3.2);
     c.joints[j].direction = jr.integer("direction", 1, -1, 1);
@@ -89,8 +92,9 @@ HardwareConfig load_hardware_config(const std::string& path) {
     jr.finish();
   }
   if (const YAML::Node crouch = r.node("crouch")) {
-    if (!crouch.IsSequence() || crouch.size() != robot::kJointCount) r.fail("crouch", "expected 9 angles");
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    if (!crouch.IsSequence() || crouch.size() != c.joints.size())
+      r.fail("crouch", fmt::format("expected {} angles, one per joint", c.joints.size()));
+    for (std::size_t j = 0; j < c.joints.size(); ++j) {
       // The pose every servo is sent to on shutdown: a NaN here would become goal 0 (-150 deg).
       const double limit = c.limit(j);
       double v = NAN;
@@ -126,11 +130,13 @@ void save_hardware_config(const HardwareConfig& c, const std::string& path, cons
   out += fmt::format("torque_limit: {}\ncompliance_margin: {}\ncompliance_slope: {}\n", c.torque_limit,
                      c.compliance_margin, c.compliance_slope);
   out += "joints:\n";
-  for (std::size_t j = 0; j < robot::kJointCount; ++j)
-    out += fmt::format("  - {{id: {}, model: {}, offset: {}, direction: {}}}   # {}\n", int(c.joints[j].id),
-                       c.joints[j].model->name, num(c.joints[j].offset), c.joints[j].direction, robot::kJointNames[j]);
+  for (std::size_t j = 0; j < c.joints.size(); ++j) {
+    const std::string name = c.joints[j].name.empty() ? "" : ", name: " + c.joints[j].name;
+    out += fmt::format("  - {{id: {}, model: {}, offset: {}, direction: {}{}}}   # {}\n", int(c.joints[j].id),
+                       c.joints[j].model->name, num(c.joints[j].offset), c.joints[j].direction, name, c.joint_name(j));
+  }
   out += "leg_limit: " + num(c.leg_limit) + "\nmidline_limit: " + num(c.midline_limit) + "\ncrouch: [";
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) out += (j ? ", " : "") + num(c.crouch[j]);
+  for (std::size_t j = 0; j < c.crouch.size(); ++j) out += (j ? ", " : "") + num(c.crouch[j]);
   out += "]\ncrouch_time: " + num(c.crouch_time) + "\n";
   out += "startup_timeout: " + num(c.startup_timeout) + "\n";
   out += std::string("missing_servo: ") + (c.missing_servo == MissingServo::wait ? "wait" : "refuse") + "\n";

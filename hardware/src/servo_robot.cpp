@@ -22,7 +22,17 @@ ServoRobot::ServoRobot(std::unique_ptr<ServoBus> bus, HardwareConfig config, Now
   if (bus_->protocol() != c_.protocol())
     throw std::invalid_argument(fmt::format("the config's servos are {} (Protocol {}), the bus speaks Protocol {}",
                                             c_.joints[0].model->name, int(c_.protocol()), int(bus_->protocol())));
-  phase_.fill(ServoPhase::not_started);
+  const std::size_t n = c_.joint_count();
+  phase_.assign(n, ServoPhase::not_started);
+  present_units_.assign(n, 0);
+  eeprom_.assign(n, ServoProbe{});
+  clamped_.assign(n, false);
+  ramp_until_.assign(n, {});
+  last_answer_.assign(n, {});
+  last_recovery_.assign(n, {});
+  overloads_.assign(n, {});
+  reads_per_cycle_ = n;
+  last_ = robot::sized_state(n);
   last_.error_flags.fill(flags::not_started | flags::no_response);
 }
 
@@ -39,7 +49,7 @@ double ServoRobot::rad_of(std::size_t j, int u) const {
   return c_.joints[j].direction * bus_->rad_of(j, u) + c_.joints[j].offset;
 }
 std::string ServoRobot::name(std::size_t j) const {
-  return fmt::format("joint {} ({}, servo {})", j, robot::kJointNames[j], int(c_.joints[j].id));
+  return fmt::format("joint {} ({}, servo {})", j, c_.joint_name(j), int(c_.joints[j].id));
 }
 std::pair<int, int> ServoRobot::limit_units(std::size_t j) const {
   const int a1 = units_of(j, -c_.limit(j)), a2 = units_of(j, c_.limit(j));
@@ -53,7 +63,7 @@ std::vector<std::string> ServoRobot::take_events() {
 }
 
 void ServoRobot::set_reads_per_cycle(std::size_t n) {
-  reads_per_cycle_ = std::clamp<std::size_t>(n, 1, robot::kJointCount);
+  reads_per_cycle_ = std::clamp<std::size_t>(n, 1, c_.joint_count());
 }
 
 bool ServoRobot::probe(std::size_t j) {
@@ -118,13 +128,13 @@ StartReport ServoRobot::start(const Sleep& sleep) {
   // startup_timeout bounds the wait for servos that do not answer, not the work on those that do.
   for (;;) {
     bool progress = false;
-    for (std::size_t j = 0; j < robot::kJointCount; ++j)
+    for (std::size_t j = 0; j < c_.joint_count(); ++j)
       if (phase_[j] == ServoPhase::not_started && probe(j)) progress |= bring_up(j, r.notes);
     const bool all = std::all_of(phase_.begin(), phase_.end(), [](ServoPhase p) { return p == ServoPhase::running; });
     if (all || (!progress && now_() >= deadline)) break;
     if (!progress) sleep(std::chrono::milliseconds(20));
   }
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < c_.joint_count(); ++j) {
     if (phase_[j] == ServoPhase::running) continue;
     r.missing.push_back(j);
     last_.error_flags[j] = flags::not_started | flags::no_response;
@@ -137,7 +147,10 @@ StartReport ServoRobot::start(const Sleep& sleep) {
 void ServoRobot::write(const robot::JointTargets& t) {
   std::vector<ServoGoal> goals;
   const auto now = now_();
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  if (t.position.size() != c_.joint_count() || (t.speed && t.speed->size() != c_.joint_count()))
+    throw std::invalid_argument(
+        fmt::format("targets for {} joints; the robot has {}", t.position.size(), c_.joint_count()));
+  for (std::size_t j = 0; j < c_.joint_count(); ++j) {
     if (phase_[j] != ServoPhase::running) continue;  // no goal for a servo we have not started
     const double goal = std::clamp(t.position[j], -c_.limit(j), c_.limit(j));
     clamped_[j] = goal != t.position[j];
@@ -175,7 +188,7 @@ void ServoRobot::take_sample(std::size_t j, const std::optional<ServoSample>& da
     last_.error_flags[j] =
         static_cast<std::uint16_t>((last_.error_flags[j] & ~flags::command_clamped) | clamped | flags::no_response);
     // Silent for rejoin_after, or for three of its own readings when a slow bus reads it rarely.
-    const double cycles_per_reading = std::ceil(double(robot::kJointCount) / double(reads_per_cycle_));
+    const double cycles_per_reading = std::ceil(double(c_.joint_count()) / double(reads_per_cycle_));
     const double allowed = std::max(c_.rejoin_after, 3 * cycles_per_reading / c_.cycle_rate);
     if (phase_[j] == ServoPhase::running && now - last_answer_[j] > std::chrono::duration<double>(allowed)) {
       phase_[j] = ServoPhase::not_started;  // its position is unknown now: start it again when it answers
@@ -236,7 +249,7 @@ robot::RobotState ServoRobot::read() {
   std::vector<std::size_t> running, waiting;
   for (std::size_t k = 0; k < reads_per_cycle_; ++k) {
     const std::size_t j = next_read_;
-    next_read_ = (next_read_ + 1) % robot::kJointCount;
+    next_read_ = (next_read_ + 1) % c_.joint_count();
     (phase_[j] != ServoPhase::not_started ? running : waiting).push_back(j);
   }
   std::vector<std::uint8_t> ids;
@@ -260,7 +273,7 @@ void ServoRobot::torque_off() {
   std::vector<std::uint8_t> ids;
   for (const auto& j : c_.joints) ids.push_back(j.id);
   bus_->torque_off_all(ids);
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < c_.joint_count(); ++j) {
     last_.error_flags[j] |= flags::torque_off;
     if (phase_[j] == ServoPhase::running) phase_[j] = ServoPhase::off;
   }

@@ -32,14 +32,14 @@ std::int64_t profile_velocity(double rad_per_s, const robot::ServoModel& m) {
 }  // namespace
 
 XServoBus::XServoBus(Protocol2Bus& bus, const HardwareConfig& c) : ServoBusOver(bus) {
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    models_[j] = c.joints[j].model;
-    ids_[j] = c.joints[j].id;
+  for (const auto& joint : c.joints) {
+    models_.push_back(joint.model);
+    ids_.push_back(joint.id);
   }
 }
 
 const robot::ServoModel& XServoBus::model_of(std::uint8_t id) const {
-  for (std::size_t j = 0; j < robot::kJointCount; ++j)
+  for (std::size_t j = 0; j < ids_.size(); ++j)
     if (ids_[j] == id) return *models_[j];
   return *models_[0];
 }

@@ -21,13 +21,14 @@ py::object from_yaml(const YAML::Node& node);
 // A vector as a 1-D float64 array (a copy).
 py::array_t<double> array_of(const std::vector<double>& v);
 
-// Rows of N values as an (rows, N) float64 array (a copy).
-template <std::size_t N>
-py::array_t<double> matrix_of(const std::vector<std::array<double, N>>& rows) {
-  py::array_t<double> a({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(N)});
+// Rows of equally many values (std::array or robot::JointValues) as a (rows, columns) float64
+// array (a copy); `columns` is the rows' size, given for an empty list.
+template <class Row>
+py::array_t<double> matrix_of(const std::vector<Row>& rows, std::size_t columns) {
+  py::array_t<double> a({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(columns)});
   auto m = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < N; ++j) m(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = rows[i][j];
+    for (std::size_t j = 0; j < columns; ++j) m(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = rows[i][j];
   return a;
 }
 

@@ -104,6 +104,7 @@ Trial make_trial(std::optional<fs::path> config_dir, std::optional<py::dict> ove
 
 struct Outcome {
   sim::TrialResult r;
+  std::size_t joints = 0;
 };
 
 }  // namespace
@@ -126,16 +127,16 @@ void bind_trial(py::module_& m) {
       .def_property_readonly(
           "time", [](const Outcome& o) { return array_of(o.r.signals->time); }, "s, one row per control tick")
       .def_property_readonly(
-          "command", [](const Outcome& o) { return matrix_of(o.r.signals->command); },
+          "command", [](const Outcome& o) { return matrix_of(o.r.signals->command, o.joints); },
           "(ticks, joints) commanded joint positions, rad")
       .def_property_readonly(
-          "position", [](const Outcome& o) { return matrix_of(o.r.signals->position); },
+          "position", [](const Outcome& o) { return matrix_of(o.r.signals->position, o.joints); },
           "(ticks, joints) measured joint positions, rad")
       .def_property_readonly(
-          "base_position", [](const Outcome& o) { return matrix_of(o.r.signals->base_position); },
+          "base_position", [](const Outcome& o) { return matrix_of(o.r.signals->base_position, 3); },
           "(ticks, 3) torso position, m")
       .def_property_readonly(
-          "base_orientation", [](const Outcome& o) { return matrix_of(o.r.signals->base_orientation); },
+          "base_orientation", [](const Outcome& o) { return matrix_of(o.r.signals->base_orientation, 4); },
           "(ticks, 4) torso quaternion x, y, z, w")
       .def("__repr__", [](const Outcome& o) {
         return "<taugait.TrialResult F " + std::to_string(o.r.fitness) + " (F_d " +
@@ -153,11 +154,7 @@ void bind_trial(py::module_& m) {
       .def_readonly("config_dir", &Trial::config_dir)
       .def_readonly("overrides", &Trial::overrides)
       .def_readonly("config", &Trial::config, "The settings in force: physics, trial, servo and substrate, as dicts")
-      .def_property_readonly("joint_names",
-                             [](const Trial&) {
-                               return std::vector<std::string>(std::begin(robot::kJointNames),
-                                                               std::end(robot::kJointNames));
-                             })
+      .def_property_readonly("joint_names", [](const Trial& t) { return t.setup.sim.model.joint_names(); })
       .def(
           "run",
           [](const Trial& t, const ev::GenomeFile& genome) {
@@ -165,6 +162,7 @@ void bind_trial(py::module_& m) {
             gait::GaitSetup s = t.setup;
             s.method = ev::method_from_name(genome.method);
             Outcome o;
+            o.joints = s.sim.model.joint_count();
             {
               py::gil_scoped_release release;  // other Python threads run trials meanwhile
               o.r = gait::run_gait_trial(genome.genome, s, true);

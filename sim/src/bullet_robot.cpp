@@ -13,6 +13,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -135,10 +136,10 @@ struct RobotWorld {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::array<int, robot::kJointCount> link_of_joint{};  // btMultiBody link index of each servo
-  std::vector<const btCollisionObject*> torso;          // the two halves' colliders
-  std::vector<const btCollisionObject*> feet;           // colliders of links without children
-  btTransform base_com_to_link;                         // the root link's frame relative to its principal COM frame
+  std::vector<int> link_of_joint;               // btMultiBody link index of each servo
+  std::vector<const btCollisionObject*> torso;  // the two halves' colliders
+  std::vector<const btCollisionObject*> feet;   // colliders of links without children
+  btTransform base_com_to_link;                 // the root link's frame relative to its principal COM frame
 
   // Calls `fn(distance)` for every contact point between the ground and one of `bodies`; stops
   // and returns true as soon as `fn` does.
@@ -293,10 +294,12 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
 
   std::vector<Principal> pr(model.links.size());
   for (std::size_t i = 0; i < pr.size(); ++i) pr[i] = principal(model.links[i]);
+  impl_->link_of_joint.assign(model.joints.size(), -1);
+  applied_torque_ = robot::JointArray(model.joints.size());
   btMultiBody* mb = add_multibody(*impl_, model, pr, physics, lift);
   add_colliders(*impl_, mb, model, pr, physics, lift);
   // Joint limits as unilateral constraints (rows only while violated).
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
     const JointSpec& js = model.joints[j];
     auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, impl_->link_of_joint[j], js.lower, js.upper);
     impl_->world.addMultiBodyConstraint(c.get());
@@ -313,13 +316,17 @@ BulletRobot::~BulletRobot() = default;
 
 void BulletRobot::write(const robot::JointTargets& targets) {
   command_seq_ = targets.seq;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  const std::size_t joints = servos_.size();
+  if (targets.position.size() != joints || (targets.speed && targets.speed->size() != joints))
+    throw std::invalid_argument(
+        fmt::format("targets for {} joints; the robot has {}", targets.position.size(), joints));
+  for (std::size_t j = 0; j < joints; ++j) {
     servos_[j].set_goal(targets.position[j], targets.speed ? std::optional<double>((*targets.speed)[j]) : std::nullopt);
   }
   btMultiBody* mb = impl_->body;
   applied_torque_.fill(0);
   for (int s = 0; s < static_cast<int>(std::lround(period_ / dt_)); ++s) {
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    for (std::size_t j = 0; j < joints; ++j) {
       const int link = impl_->link_of_joint[j];
       const double tau = servos_[j].torque(mb->getJointPos(link), mb->getJointVel(link));
       mb->addJointTorque(link, tau);
@@ -340,11 +347,11 @@ void BulletRobot::write(const robot::JointTargets& targets) {
 }
 
 robot::RobotState BulletRobot::read() {
-  robot::RobotState s;
+  robot::RobotState s = robot::sized_state(servos_.size());
   s.time = time_;
   s.command_seq = command_seq_;
   const btMultiBody* mb = impl_->body;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < servos_.size(); ++j) {
     const int link = impl_->link_of_joint[j];
     const ServoReading r = servos_[j].read(mb->getJointPos(link), mb->getJointVel(link), applied_torque_[j]);
     s.position[j] = r.position;

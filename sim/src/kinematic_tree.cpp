@@ -4,7 +4,10 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+
 #include <taugait/config/input_file.hpp>
+#include <taugait/robot/robot.hpp>
 
 #include "urdf_pose.hpp"
 
@@ -68,6 +71,27 @@ KinematicTree parse_kinematic_tree(const std::string& xml, const std::string& or
 KinematicTree load_kinematic_tree(const std::filesystem::path& urdf) {
   return parse_kinematic_tree(config::read_input_file_or_throw<ModelError>(urdf, config::kMaxConfigBytes, "URDF"),
                               urdf.string());
+}
+
+std::vector<std::string> servo_joint_order(const KinematicTree& tree) {
+  // Depth first, pre-order: a joint, then everything below it, then its next sibling.
+  std::vector<std::string> order;
+  std::vector<int> stack;
+  if (!tree.links.empty()) {
+    const std::vector<int> root = tree.child_joints(0);
+    stack.assign(root.rbegin(), root.rend());
+  }
+  while (!stack.empty()) {
+    const TreeJoint& j = tree.joints[static_cast<std::size_t>(stack.back())];
+    stack.pop_back();
+    if (j.movable) order.push_back(j.name);
+    const std::vector<int> below = tree.child_joints(j.child_link);
+    stack.insert(stack.end(), below.rbegin(), below.rend());
+  }
+  std::vector<std::string> sorted = order, quadratot = robot::quadratot_joint_names();
+  std::sort(sorted.begin(), sorted.end());
+  std::sort(quadratot.begin(), quadratot.end());
+  return sorted == quadratot ? robot::quadratot_joint_names() : order;
 }
 
 }  // namespace taugait::sim

@@ -4,12 +4,16 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include <taugait/config/input_file.hpp>
+#include <taugait/sim/kinematic_tree.hpp>
 
 #include "urdf_pose.hpp"
 
@@ -20,6 +24,13 @@ namespace {
 constexpr double kServoHalfRange = 2.6180;  // rad: 150 degrees, half of the AX-12A's 300
 
 }  // namespace
+
+std::vector<std::string> RobotModel::joint_names() const {
+  std::vector<std::string> names;
+  names.reserve(joints.size());
+  for (const auto& j : joints) names.push_back(j.name);
+  return names;
+}
 
 double RobotModel::total_mass() const {
   double m = 0;
@@ -126,14 +137,27 @@ void read_servo_joint(const urdf::Joint& j, JointSpec& js, const std::string& or
 
 }  // namespace
 
-RobotModel parse_robot_model(const std::string& xml, const std::string& origin) {
+std::vector<std::string> servo_joint_order(const std::string& xml, const std::string& origin) {
+  return servo_joint_order(parse_kinematic_tree(xml, origin));
+}
+
+RobotModel parse_robot_model(const std::string& xml, const std::string& origin,
+                             const std::vector<std::string>& servo_joints_in) {
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf) throw ModelError(origin + ": not a valid URDF (urdfdom could not parse it)");
+  const std::vector<std::string> servo_joints =
+      servo_joints_in.empty() ? servo_joint_order(xml, origin) : servo_joints_in;
+  if (servo_joints.empty() || servo_joints.size() > robot::kMaxJoints)
+    throw ModelError(
+        fmt::format("{}: {} servo joints; a robot has 1 to {}", origin, servo_joints.size(), robot::kMaxJoints));
   RobotModel model;
   model.name = urdf->getName();
+  model.joints.resize(servo_joints.size());
   std::map<std::string, int> joint_slot;
-  for (std::size_t i = 0; i < robot::kJointCount; ++i) joint_slot[robot::kJointNames[i]] = static_cast<int>(i);
-  std::array<bool, robot::kJointCount> seen{};
+  for (std::size_t i = 0; i < servo_joints.size(); ++i)
+    if (!joint_slot.emplace(servo_joints[i], static_cast<int>(i)).second)
+      throw ModelError(origin + ": servo joint '" + servo_joints[i] + "' is named twice");
+  std::vector<bool> seen(servo_joints.size());
 
   // Depth-first from the root: parents get lower indices than their children (btMultiBody needs it).
   struct Item {
@@ -155,7 +179,8 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
       const auto& j = *item.joint;
       auto slot = joint_slot.find(j.name);
       if (slot == joint_slot.end())
-        throw ModelError(origin + ": joint '" + j.name + "' is not one of the nine servo joints");
+        throw ModelError(
+            fmt::format("{}: joint '{}' is not one of the {} servo joints", origin, j.name, servo_joints.size()));
       JointSpec& js = model.joints[slot->second];
       read_servo_joint(j, js, origin);
       seen[slot->second] = true;
@@ -171,15 +196,15 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
       stack.push_back({child, index, *it});
     }
   }
-  for (std::size_t i = 0; i < robot::kJointCount; ++i) {
-    if (!seen[i]) throw ModelError(origin + ": servo joint '" + std::string(robot::kJointNames[i]) + "' is missing");
+  for (std::size_t i = 0; i < servo_joints.size(); ++i) {
+    if (!seen[i]) throw ModelError(origin + ": servo joint '" + servo_joints[i] + "' is missing");
   }
   return model;
 }
 
-RobotModel load_robot_model(const std::filesystem::path& urdf) {
+RobotModel load_robot_model(const std::filesystem::path& urdf, const std::vector<std::string>& servo_joints) {
   return parse_robot_model(config::read_input_file_or_throw<ModelError>(urdf, config::kMaxConfigBytes, "URDF"),
-                           urdf.string());
+                           urdf.string(), servo_joints);
 }
 
 }  // namespace taugait::sim

@@ -124,7 +124,7 @@ SignalsFile read_signals_csv(const std::filesystem::path& file, const std::vecto
       throw std::invalid_argument(fmt::format("{}:{}: time {} is more than {} s after the first row's: not a trial's",
                                               file.string(), line_no, time, kMaxSignalsSpan));
     s.time.push_back(time);
-    robot::JointArray position{}, command{};
+    robot::JointArray position(joint_names.size()), command(joint_names.size());
     for (std::size_t j = 0; j < position_cols.size() && j < position.size(); ++j) position[j] = value(position_cols[j]);
     if (command_cols)
       for (std::size_t j = 0; j < command_cols->size() && j < command.size(); ++j)

@@ -1,5 +1,7 @@
 #include <taugait/sim/trial.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -20,6 +22,11 @@ SimSetup load_sim_setup(const std::string& dir_in) {
   s.servo = load_servo_params(configs.servo().string());
   s.physics = load_physics_params(configs.physics().string());
   s.trial = load_trial_params(configs.trial().string());
+  for (const auto& leg : s.trial.legs)
+    for (int j : leg)
+      if (static_cast<std::size_t>(j) >= s.model.joint_count())
+        throw BadInput(fmt::format("{}: legs: joint {} is not one of the robot's {} joints ({})",
+                                   configs.trial().string(), j, s.model.joint_count(), configs.robot_urdf().string()));
   return s;
 }
 
@@ -31,15 +38,15 @@ TrialScorer::TrialScorer(const TrialParams& params, const robot::RobotState& sta
       now_(start.time),
       window_start_(std::lround(params.frequency_window_start * params.control_rate)),
       distance_start_(std::lround(params.distance_window_start * params.control_rate)),
-      counters_(robot::kJointCount, ReversalCounter(params.frequency_hysteresis)),
-      reversal_ticks_(robot::kJointCount) {
+      counters_(start.position.size(), ReversalCounter(params.frequency_hysteresis)),
+      reversal_ticks_(start.position.size()) {
   if (p_.record_signals) r_.signals.emplace();
 }
 
 bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState& state) {
   if (ticks_ >= window_start_) {
     const auto& signal = p_.frequency_signal == FrequencySignal::commanded ? targets : state.position;
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    for (std::size_t j = 0; j < counters_.size(); ++j) {
       const std::size_t before = counters_[j].reversals();
       counters_[j].add(signal[j]);
       // Only the sustained rule needs to know when: the window rule counts.
@@ -174,7 +181,9 @@ std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup) {
   // continue from the restored state so that the first call is no different.
   BulletRobot settler(setup.model, setup.servo, setup.physics, p.control_rate);
   const auto settle_ticks = static_cast<long>(std::lround(p.settle_time * p.control_rate));
-  for (long t = 0; t < settle_ticks; ++t) settler.write(robot::JointTargets{});
+  robot::JointTargets zero_pose;
+  zero_pose.position = robot::JointArray(setup.model.joint_count());
+  for (long t = 0; t < settle_ticks; ++t) settler.write(zero_pose);
   const BulletRobot::Snapshot settled = settler.save();
   robot->restore(settled);
   std::lock_guard lock(mutex);

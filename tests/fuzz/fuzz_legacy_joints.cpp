@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!up) return 0;
   if (state) {
     const auto s = decode_or_abort<taugait::msg::JointState>(*up);
-    if (!taugait::robot_dds::check_joint_state(s).state) std::abort();
+    if (!taugait::robot_dds::check_joint_state(s, taugait::robot::kQuadratotJoints).state) std::abort();
   } else {
     const auto c = decode_or_abort<taugait::msg::JointCommand>(*up);
     if (c.position().size() != 9 || (c.has_speed() && c.speed().size() != 9)) std::abort();

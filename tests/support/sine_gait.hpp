@@ -14,7 +14,7 @@ namespace taugait::test {
 inline sim::Controller sine_gait(double amplitude, double frequency) {
   auto tick = std::make_shared<long>(0);
   return [=](const robot::RobotState&) {
-    robot::JointArray q{};
+    robot::JointArray q(robot::kQuadratotJoints);
     const double t = static_cast<double>((*tick)++) / 160.0, w = 2 * std::numbers::pi * frequency;
     const double phase[4] = {0, 0, std::numbers::pi, std::numbers::pi};
     for (int l = 0; l < 4; ++l) {

@@ -293,7 +293,8 @@ TEST(HardwareConfig, SaveThenLoadGivesTheSameConfigAndTheOldTimeoutKeyIsExplaine
   c.compliance_margin = 2;
   c.compliance_slope = 64;
   for (std::size_t j = 0; j < 9; ++j)
-    c.joints[j] = {static_cast<std::uint8_t>(20 + j), 0.01 * static_cast<double>(j) - 0.03, j % 2 ? -1 : 1};
+    c.joints[j] = {static_cast<std::uint8_t>(20 + j), 0.01 * static_cast<double>(j) - 0.03, j % 2 ? -1 : 1,
+                   taugait::robot::kServoModels[0], ""};
   c.leg_limit = 0.9;
   c.midline_limit = 0.3;
   c.crouch = {0.1, -0.1, 0.2, -0.2, 0.3, -0.3, 0.4, -0.4, 0.05};

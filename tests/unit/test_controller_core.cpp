@@ -30,7 +30,7 @@ ev::Genome genome(std::uint64_t seed) {
 std::vector<robot::JointArray> alone(const ev::Genome& g, const gait::GaitSetup& s, int n) {
   auto ctl = gait::make_controller(g, s);
   std::vector<robot::JointArray> out;
-  for (int i = 0; i < n; ++i) out.push_back(gait::seam_targets(ctl.step()));
+  for (int i = 0; i < n; ++i) out.push_back(gait::seam_targets(ctl.step(), taugait::robot::kQuadratotJoints));
   return out;
 }
 
@@ -46,7 +46,7 @@ TEST(ControllerCore, SwapStartsTheNewGenomeAtTheNextTick) {
   const auto a = alone(genome(1), setup(), 50), b = alone(genome(2), setup(), 50);
   ASSERT_NE(a[10], b[0]);
   controller::ControllerCore core(setup());
-  EXPECT_EQ(core.tick().position, robot::JointArray{});  // no genome yet: the zero pose
+  EXPECT_EQ(core.tick().position, robot::JointArray(robot::kQuadratotJoints));  // no genome yet: the zero pose
   core.offer(genome(1), ev::Method::tau_hyperneat);
   for (int i = 0; i < 20; ++i) EXPECT_EQ(core.tick().position, a[i]);
   core.offer(genome(2), ev::Method::tau_hyperneat);

@@ -36,9 +36,9 @@ bool decode(const std::vector<std::uint8_t>& bytes, T& out) {
 }
 
 robot::RobotState some_state() {
-  robot::RobotState s;
+  robot::RobotState s = robot::sized_state(robot::kQuadratotJoints);
   s.command_seq = 41;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
     s.position[j] = 0.1 * static_cast<double>(j);
     s.velocity[j] = -0.2 * static_cast<double>(j);
     s.load[j] = 0.03 * static_cast<double>(j);
@@ -52,9 +52,9 @@ robot::RobotState some_state() {
 TEST(Conversions, AStateRoundTripsThroughTheMessage) {
   const robot::RobotState s = some_state();
   const msg::JointState m = rd::to_joint_state(s, 5, 2, "sim");
-  ASSERT_EQ(m.position().size(), robot::kJointCount);
-  ASSERT_EQ(m.error_flags().size(), robot::kJointCount);
-  const auto back = rd::check_joint_state(m);
+  ASSERT_EQ(m.position().size(), robot::kQuadratotJoints);
+  ASSERT_EQ(m.error_flags().size(), robot::kQuadratotJoints);
+  const auto back = rd::check_joint_state(m, robot::kQuadratotJoints);
   ASSERT_TRUE(back.state) << back.problem;
   EXPECT_EQ(back.state->position, s.position);
   EXPECT_EQ(back.state->velocity, s.velocity);
@@ -66,53 +66,53 @@ TEST(Conversions, AStateRoundTripsThroughTheMessage) {
 }
 
 TEST(Conversions, ACommandRoundTripsWithAndWithoutSpeed) {
-  robot::JointTargets t;
+  robot::JointTargets t = robot::zero_targets(robot::kQuadratotJoints);
   t.seq = 9;
   t.position[8] = -0.75;
   const msg::JointCommand plain = rd::to_command(t, "controller");
   EXPECT_TRUE(plain.speed().empty()) << "no speed: nothing sent for it";
-  auto back = rd::check_command(plain);
+  auto back = rd::check_command(plain, robot::kQuadratotJoints);
   ASSERT_TRUE(back.targets) << back.problem;
   EXPECT_EQ(back.targets->position, t.position);
   EXPECT_FALSE(back.targets->speed);
 
-  t.speed = robot::JointArray{};
+  t.speed = robot::JointArray(robot::kQuadratotJoints);
   t.speed->fill(2.5);
-  back = rd::check_command(rd::to_command(t, "controller"));
+  back = rd::check_command(rd::to_command(t, "controller"), robot::kQuadratotJoints);
   ASSERT_TRUE(back.targets && back.targets->speed) << back.problem;
   EXPECT_EQ(*back.targets->speed, *t.speed);
 }
 
 TEST(Conversions, AnotherJointCountIsRefusedByName) {
   for (std::size_t n : {0u, 8u, 18u, 32u}) {
-    const auto c = rd::check_command(taugait::test::joint_command(n));
+    const auto c = rd::check_command(taugait::test::joint_command(n), robot::kQuadratotJoints);
     EXPECT_FALSE(c.targets) << n;
     EXPECT_EQ(c.problem, "position has " + std::to_string(n) + " values; the robot has 9 joints");
   }
   EXPECT_EQ(rd::joint_count_problem("position", 1, 2), "position has 1 value; the robot has 2 joints");
   EXPECT_EQ(rd::joint_count_problem("position", 2, 1), "position has 2 values; the robot has 1 joint");
-  EXPECT_EQ(rd::joint_count_problem("position", 9), "");
+  EXPECT_EQ(rd::joint_count_problem("position", 9, 9), "");
 
   msg::JointCommand speed = taugait::test::joint_command();
   speed.has_speed(true);  // but no speed values
-  EXPECT_EQ(rd::check_command(speed).problem, "speed has 0 values; the robot has 9 joints");
+  EXPECT_EQ(rd::check_command(speed, robot::kQuadratotJoints).problem, "speed has 0 values; the robot has 9 joints");
   speed.has_speed(false);
   speed.speed().assign(18, 1.0);  // unused, yet of another robot: refused too
-  EXPECT_EQ(rd::check_command(speed).problem, "speed has 18 values; the robot has 9 joints");
+  EXPECT_EQ(rd::check_command(speed, robot::kQuadratotJoints).problem, "speed has 18 values; the robot has 9 joints");
 
   msg::JointState s = taugait::test::joint_state();
-  EXPECT_TRUE(rd::check_joint_state(s).state);
+  EXPECT_TRUE(rd::check_joint_state(s, robot::kQuadratotJoints).state);
   s.voltage().resize(18);
-  const auto refused = rd::check_joint_state(s);
+  const auto refused = rd::check_joint_state(s, robot::kQuadratotJoints);
   EXPECT_FALSE(refused.state);
   EXPECT_EQ(refused.problem, "voltage has 18 values; the robot has 9 joints");
-  EXPECT_FALSE(rd::check_joint_state(msg::JointState{}).state) << "an empty state is no state";
+  EXPECT_FALSE(rd::check_joint_state(msg::JointState{}, robot::kQuadratotJoints).state) << "an empty state is no state";
 }
 
 TEST(Conversions, ANonFiniteValueIsStillNamed) {
   msg::JointCommand c = taugait::test::joint_command();
   c.position()[3] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(rd::check_command(c).problem, "position[3] is NaN");
+  EXPECT_EQ(rd::check_command(c, robot::kQuadratotJoints).problem, "position[3] is NaN");
 }
 
 TEST(LegacyJointMessages, ARecordingOfTheNineArrayFormDecodesInTodaysLayout) {
@@ -141,7 +141,7 @@ TEST(LegacyJointMessages, ARecordingOfTheNineArrayFormDecodesInTodaysLayout) {
     if (topic[m.channel_id] == "rt/taugait/joint_state") {
       msg::JointState s;
       ASSERT_TRUE(decode(m.data, s));
-      const auto checked = rd::check_joint_state(s);
+      const auto checked = rd::check_joint_state(s, robot::kQuadratotJoints);
       ASSERT_TRUE(checked.state) << checked.problem;
       EXPECT_EQ(s.source().to_string(), "sim");
       for (double t : s.temperature()) EXPECT_TRUE(std::isfinite(t));
@@ -150,7 +150,7 @@ TEST(LegacyJointMessages, ARecordingOfTheNineArrayFormDecodesInTodaysLayout) {
     } else if (topic[m.channel_id] == "rt/taugait/joint_command") {
       msg::JointCommand c;
       ASSERT_TRUE(decode(m.data, c));
-      const auto checked = rd::check_command(c);
+      const auto checked = rd::check_command(c, robot::kQuadratotJoints);
       ASSERT_TRUE(checked.targets) << checked.problem;
       EXPECT_EQ(c.seq(), 7u);
       EXPECT_EQ(c.source().to_string(), "legacy");

@@ -6,6 +6,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,6 +21,8 @@
 #include <taugait/gait/joint_roles.hpp>
 #include <taugait/gait/substrate_generator.hpp>
 #include <taugait/sim/kinematic_tree.hpp>
+#include <taugait/sim/robot_model.hpp>
+#include <taugait/sim/trial.hpp>
 
 #include "process.hpp"
 
@@ -116,8 +119,8 @@ TEST(HexapodUrdf, ItsSubstrateIsTheGeneratorsCellForCell) {
 }
 
 // The gait controller takes any joint count: a genome decoded onto the hexapod's layout drives its
-// 18 joints within the URDF's limits, and they move. The robot seam (nine joints, for now) says
-// so by name when handed these targets.
+// 18 joints within the URDF's limits, and they move. A robot of another joint count says so by
+// name when handed these targets.
 TEST(HexapodUrdf, TheGaitControllerDrivesItsEighteenJoints) {
   const auto layout = taugait::gait::load_gait_substrate(kSource / "configs/substrate/hexapod.yaml", 18);
   const auto model = urdf::parseURDF(read_text(kUrdf));
@@ -144,11 +147,60 @@ TEST(HexapodUrdf, TheGaitControllerDrivesItsEighteenJoints) {
   int moving = 0;
   for (std::size_t j = 0; j < 18; ++j) moving += highest[j] - lowest[j] > 1e-3;
   EXPECT_GT(moving, 0) << "no joint moved in two seconds";
+  EXPECT_EQ(taugait::gait::seam_targets(controller.step(), 18).size(), 18u);
   try {
-    (void)taugait::gait::seam_targets(controller.step());
-    FAIL() << "the nine-joint seam took eighteen targets";
+    (void)taugait::gait::seam_targets(controller.step(), 9);
+    FAIL() << "a nine-joint robot took eighteen targets";
   } catch (const taugait::BadInput& e) {
     EXPECT_STREQ(e.what(), "the substrate drives 18 joints; the robot has 9");
+  }
+}
+
+// The simulator takes the hexapod as it comes: its servo order is the URDF's joint tree, depth
+// first (leg by leg, body outwards), and a trial of a champion decoded onto its substrate runs its
+// 18 joints, scores its six legs, moves, and is the same trial bit for bit when run again.
+TEST(HexapodUrdf, ATrialRunsItsEighteenJointsInTheSimulator) {
+  namespace gait = taugait::gait;
+  const taugait::sim::RobotModel model = taugait::sim::load_robot_model(kUrdf);
+  EXPECT_EQ(model.joint_names(), servo_order());
+  gait::GaitSetup setup = gait::load_gait_setup(ev::Method::tau_hyperneat, (kSource / "configs").string());
+  setup.sim.model = model;
+  setup.layout = gait::load_gait_substrate(kSource / "configs/substrate/hexapod.yaml", model.joint_count());
+  setup.sim.trial.legs = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}, {12, 13, 14}, {15, 16, 17}};
+  setup.sim.trial.duration = 2;
+  const auto champion =
+      ev::load_genome(kSource / "docs/results/paper-tau-zero/study/tau-hyperneat-1/champion.genome.yaml");
+  const taugait::sim::TrialResult r = gait::run_gait_trial(champion.genome, setup, true);
+  ASSERT_TRUE(r.signals);
+  ASSERT_FALSE(r.signals->position.empty());
+  EXPECT_EQ(r.signals->position.front().size(), 18u);
+  EXPECT_EQ(r.signals->command.back().size(), 18u);
+  EXPECT_EQ(r.leg_frequency.size(), 6u);
+  double travelled = 0;
+  for (std::size_t j = 0; j < 18; ++j)
+    travelled = std::max(travelled, std::abs(r.signals->position.back()[j] - r.signals->position.front()[j]));
+  EXPECT_GT(travelled, 1e-3) << "no joint moved";
+  const taugait::sim::TrialResult again = gait::run_gait_trial(champion.genome, setup, false);
+  EXPECT_EQ(again.state_hash, r.state_hash);
+  EXPECT_EQ(again.fitness, r.fitness);
+}
+
+// A fitness leg naming a joint the robot does not have is refused by name when the set-up loads.
+TEST(HexapodUrdf, ALegBeyondTheRobotsJointsIsRefusedByName) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "legs-beyond";
+  fs::remove_all(dir);
+  fs::copy(kSource / "configs", dir, fs::copy_options::recursive);
+  std::string trial = read_text(dir / "sim/trial.yaml");
+  const std::string legs = "legs: [[0, 1], [2, 3], [4, 5], [6, 7], [8]]";
+  ASSERT_NE(trial.find(legs), std::string::npos);
+  trial.replace(trial.find(legs), legs.size(), "legs: [[0, 1], [2, 3], [4, 5], [6, 7], [8, 17]]");
+  std::ofstream(dir / "sim/trial.yaml", std::ios::trunc) << trial;
+  try {
+    (void)taugait::sim::load_sim_setup(dir.string());
+    FAIL() << "a leg with joint 17 of a nine-joint robot was taken";
+  } catch (const taugait::BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("legs: joint 17 is not one of the robot's 9 joints"), std::string::npos)
+        << e.what();
   }
 }
 

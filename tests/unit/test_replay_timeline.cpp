@@ -36,17 +36,20 @@ TEST(ReplayTimeline, ACsvFileGivesItsRowsAndPoses) {
   sim::TrialSignals s;
   for (int k = 0; k < 3; ++k) {
     s.time.push_back(0.5 + k / 160.0);
-    s.command.push_back(robot::JointArray{0.1 * k});
-    s.position.push_back(robot::JointArray{0.2 * k});
+    robot::JointArray command(robot::kQuadratotJoints), position(robot::kQuadratotJoints);
+    command[0] = 0.1 * k;
+    position[0] = 0.2 * k;
+    s.command.push_back(command);
+    s.position.push_back(position);
     s.base_position.push_back({0.01 * k, 0, 0.15});
     s.base_orientation.push_back({0, 0, 0.1, std::sqrt(1 - 0.01)});
   }
   const std::string path = ::testing::TempDir() + "/replay.csv";
   {
     std::ofstream out(path);
-    sim::write_signals_csv(out, s, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
+    sim::write_signals_csv(out, s, {std::begin(robot::kQuadratotJointNames), std::end(robot::kQuadratotJointNames)});
   }
-  const auto t = view::load_replay(path);
+  const auto t = view::load_replay(path, taugait::robot::quadratot_joint_names());
   ASSERT_EQ(t.time.size(), 3u);
   EXPECT_EQ(t.time[0], 0.0) << "time starts at the first row";
   EXPECT_EQ(t.time[2], s.time[2] - s.time[0]);
@@ -81,7 +84,7 @@ TEST(ReplayTimeline, AnMcapRecordingPosesEachJointStateWithTheNewestOdometryAndN
     }
     w.close();
   }
-  const auto t = view::load_replay(path);
+  const auto t = view::load_replay(path, taugait::robot::quadratot_joint_names());
   ASSERT_EQ(t.time.size(), 10u);
   EXPECT_NEAR(t.time[9], 9 * 0.00625, 1e-12);
   EXPECT_EQ(t.position[7][3], 0.1 * 7);
@@ -96,7 +99,8 @@ TEST(ReplayTimeline, AnMcapRecordingPosesEachJointStateWithTheNewestOdometryAndN
 // Recorded while the joint messages were arrays of nine: replayed in today's layout, every state
 // a row (none undecodable), posed with the recorded command.
 TEST(ReplayTimeline, ANineArrayRecordingReplays) {
-  const auto t = view::load_replay(std::string(TAUGAIT_SOURCE_DIR) + "/tests/data/nine-array-joints.mcap");
+  const auto t = view::load_replay(std::string(TAUGAIT_SOURCE_DIR) + "/tests/data/nine-array-joints.mcap",
+                                   taugait::robot::quadratot_joint_names());
   EXPECT_GT(t.time.size(), 100u);
   EXPECT_EQ(t.undecodable, 0u);
   ASSERT_TRUE(t.command.has_value());
@@ -108,13 +112,15 @@ TEST(ReplayTimeline, ANineArrayRecordingReplays) {
 TEST(ReplayTimeline, AFileThatCannotBePlayedIsNamed) {
   const std::string path = ::testing::TempDir() + "/not-a-trial.txt";
   std::ofstream(path) << "hello\n";
-  EXPECT_THAT([&] { view::load_replay(path); }, ThrowsMessage<std::invalid_argument>(HasSubstr(path)));
-  EXPECT_THROW(view::load_replay(::testing::TempDir() + "/missing.mcap"), std::invalid_argument);
+  EXPECT_THAT([&] { view::load_replay(path, taugait::robot::quadratot_joint_names()); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(path)));
+  EXPECT_THROW(view::load_replay(::testing::TempDir() + "/missing.mcap", taugait::robot::quadratot_joint_names()),
+               std::invalid_argument);
   const std::string empty = ::testing::TempDir() + "/no-states.mcap";
   {
     recording::McapWriter w(empty, recording::Compression::none);
     w.close();
   }
-  EXPECT_THAT([&] { view::load_replay(empty); },
+  EXPECT_THAT([&] { view::load_replay(empty, taugait::robot::quadratot_joint_names()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("no rt/taugait/joint_state channel")));
 }

@@ -13,20 +13,22 @@ namespace {
 namespace rd = taugait::robot_dds;
 
 TEST(RobotDescription, NamesTheSeamsJointsInOrder) {
-  const auto d = rd::describe_robot("quadratot", "sim");
-  ASSERT_EQ(d.joint_names().size(), taugait::robot::kJointCount);
+  const auto d = rd::describe_robot("quadratot", taugait::robot::quadratot_joint_names(), "sim");
+  ASSERT_EQ(d.joint_names().size(), taugait::robot::kQuadratotJoints);
   for (std::size_t j = 0; j < d.joint_names().size(); ++j)
-    EXPECT_EQ(d.joint_names()[j].to_string(), taugait::robot::kJointNames[j]);
-  EXPECT_EQ(rd::robot_description_problem(d), "");
+    EXPECT_EQ(d.joint_names()[j].to_string(), taugait::robot::kQuadratotJointNames[j]);
+  EXPECT_EQ(rd::robot_description_problem(d, taugait::robot::quadratot_joint_names()), "");
 }
 
 TEST(RobotDescription, AnotherRobotIsNamed) {
-  auto d = rd::describe_robot("hexapod", "sim");
+  auto d = rd::describe_robot("hexapod", taugait::robot::quadratot_joint_names(), "sim");
   d.joint_names().resize(18, "leg");
-  EXPECT_EQ(rd::robot_description_problem(d), "'hexapod' from 'sim' has 18 joints; this robot has 9");
-  d = rd::describe_robot("quadratot", "bridge");
+  EXPECT_EQ(rd::robot_description_problem(d, taugait::robot::quadratot_joint_names()),
+            "'hexapod' from 'sim' has 18 joints; this robot has 9");
+  d = rd::describe_robot("quadratot", taugait::robot::quadratot_joint_names(), "bridge");
   d.joint_names()[8] = "tail";
-  EXPECT_EQ(rd::robot_description_problem(d), "joint 8 is 'tail' in 'quadratot' from 'bridge'; here it is 'midline'");
+  EXPECT_EQ(rd::robot_description_problem(d, taugait::robot::quadratot_joint_names()),
+            "joint 8 is 'tail' in 'quadratot' from 'bridge'; here it is 'midline'");
 }
 
 TEST(RobotDescription, TheRobotsNameComesFromItsUrdf) {

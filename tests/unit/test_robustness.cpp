@@ -121,7 +121,7 @@ TEST(Robustness, TheLateHipAmplitudeSeesOnlyTheHipsInTheWindowsSecondHalf) {
   sim::TrialSignals s;
   for (int t = 0; t <= 600; ++t) {  // 6 s at 100 Hz; window from 1 s, so its midpoint is 3.5 s
     const double time = t / 100.0;
-    robot::JointArray c{};
+    robot::JointArray c(robot::kQuadratotJoints);
     c[hip] = time < 3.5 ? 0.4 * std::sin(8 * time) : 0.02 * std::sin(8 * time);  // rings down at 3.5 s
     c[knee] = 0.5 * std::sin(8 * time);                                          // a knee keeps swinging
     s.time.push_back(time);

@@ -19,8 +19,8 @@ using ::testing::ThrowsMessage;
 namespace {
 
 robot::RobotState sample_state() {
-  robot::RobotState s;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  robot::RobotState s = robot::sized_state(robot::kQuadratotJoints);
+  for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
     s.position[j] = 0.1 * static_cast<double>(j);
     s.velocity[j] = -0.2 * static_cast<double>(j);
     s.load[j] = 0.01 * static_cast<double>(j);
@@ -38,17 +38,17 @@ std::string quadratot_urdf() {
 }  // namespace
 
 TEST(RosMirror, JointStateNamesTheUrdfJointsInServoOrder) {
-  const auto m = rd::to_ros_joint_state(sample_state(), 12, 34);
+  const auto m = rd::to_ros_joint_state(sample_state(), robot::quadratot_joint_names(), 12, 34);
   EXPECT_EQ(m.header().stamp().sec(), 12);
   EXPECT_EQ(m.header().stamp().nanosec(), 34u);
   EXPECT_EQ(m.header().frame_id(), "");
-  ASSERT_EQ(m.name().size(), robot::kJointCount);
-  ASSERT_EQ(m.position().size(), robot::kJointCount);
-  ASSERT_EQ(m.velocity().size(), robot::kJointCount);
-  ASSERT_EQ(m.effort().size(), robot::kJointCount);
+  ASSERT_EQ(m.name().size(), robot::kQuadratotJoints);
+  ASSERT_EQ(m.position().size(), robot::kQuadratotJoints);
+  ASSERT_EQ(m.velocity().size(), robot::kQuadratotJoints);
+  ASSERT_EQ(m.effort().size(), robot::kQuadratotJoints);
   EXPECT_EQ(m.name()[0], "upper_left_hip");
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    EXPECT_EQ(m.name()[j], robot::kJointNames[j]);
+  for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
+    EXPECT_EQ(m.name()[j], robot::kQuadratotJointNames[j]);
     EXPECT_EQ(m.position()[j], 0.1 * static_cast<double>(j));
     EXPECT_EQ(m.velocity()[j], -0.2 * static_cast<double>(j));
     EXPECT_EQ(m.effort()[j], 0.01 * static_cast<double>(j));

@@ -64,7 +64,8 @@ TEST(StartUp, AServoThatMissesItsFirstReadsIsGivenNoGoalButItsOwnPosition) {
   const StartReport report = robot.start();
   EXPECT_EQ(report.missing, std::vector<std::size_t>{4});
   EXPECT_EQ(robot.phase(4), ServoPhase::not_started);
-  robot::JointTargets zero;  // every joint commanded to 0 rad = 512 units
+  robot::JointTargets zero =
+      robot::zero_targets(robot::kQuadratotJoints);  // every joint commanded to 0 rad = 512 units
   for (int i = 0; i < 10; ++i) {
     robot.write(zero);
     const auto s = robot.read();
@@ -155,7 +156,7 @@ TEST(Supervisor, WatchdogHoldsThenLimpsAndCommandsBringTheServosBackSafely) {
   ServoRobot robot(rig.bus, c, clock.now());
   ASSERT_TRUE(robot.start().missing.empty());
   BusSupervisor sup(robot, clock.t);
-  robot::JointTargets cmd;
+  robot::JointTargets cmd = robot::zero_targets(robot::kQuadratotJoints);
   cmd.position[0] = 0.2;
   auto commanded_at = clock.t;
   sup.cycle(clock.t, cmd, commanded_at);
@@ -192,7 +193,7 @@ TEST(Supervisor, AnOverheatingServoGoesLimpAndTheOthersCrouchAndIgnoreCommands) 
   ServoRobot robot(rig.bus, c, clock.now());
   ASSERT_TRUE(robot.start().missing.empty());
   BusSupervisor sup(robot, clock.t);
-  robot::JointTargets cmd;
+  robot::JointTargets cmd = robot::zero_targets(robot::kQuadratotJoints);
   sup.cycle(clock.t, cmd, clock.t);
   rig.servo(5, [](VirtualServo& s) {
     s.set_temperature(68);  // above max_temperature 65, below the servo's own 70
@@ -236,7 +237,7 @@ TEST(Supervisor, RepeatedOverloadsAreAnAlarmASingleOneIsRecovered) {
   ServoRobot robot(rig.bus, quick_config(), clock.now());
   ASSERT_TRUE(robot.start().missing.empty());
   BusSupervisor sup(robot, clock.t);
-  robot::JointTargets cmd;
+  robot::JointTargets cmd = robot::zero_targets(robot::kQuadratotJoints);
   for (int k = 0; k < 3; ++k) {
     rig.servo(2, [](VirtualServo& s) {
       s.overload();
@@ -266,7 +267,7 @@ TEST(Supervisor, ALowSupplyIsAnAlarm) {
     return 0;
   });
   clock.t += 25ms;
-  const auto s = sup.cycle(clock.t, robot::JointTargets{}, clock.t);
+  const auto s = sup.cycle(clock.t, robot::zero_targets(robot::kQuadratotJoints), clock.t);
   ASSERT_EQ(robot.alarms().size(), 1u);
   EXPECT_EQ(robot.alarms()[0].joint, 7u);
   EXPECT_NE(robot.alarms()[0].why.find("supply 8.4 V"), std::string::npos) << robot.alarms()[0].why;
@@ -285,9 +286,9 @@ TEST(Supervisor, ABusOnWhichNobodyAnswersIsUnreachableAfterAQuarterSecond) {
     return 0;
   });
   clock.t += 200ms;
-  EXPECT_NO_THROW(sup.cycle(clock.t, robot::JointTargets{}, clock.t));
+  EXPECT_NO_THROW(sup.cycle(clock.t, robot::zero_targets(robot::kQuadratotJoints), clock.t));
   clock.t += 100ms;
-  EXPECT_THROW(sup.cycle(clock.t, robot::JointTargets{}, clock.t), SerialError);
+  EXPECT_THROW(sup.cycle(clock.t, robot::zero_targets(robot::kQuadratotJoints), clock.t), SerialError);
 }
 
 TEST(Supervisor, ASlowAdapterMeansFewerReadsPerCycleNotSilentServos) {
@@ -301,8 +302,8 @@ TEST(Supervisor, ASlowAdapterMeansFewerReadsPerCycleNotSilentServos) {
   ServoRobot robot(bus, quick_config());
   ASSERT_TRUE(robot.start().missing.empty());
   BusSupervisor sup(robot, Clock::now());
-  robot::JointTargets cmd;
-  robot::RobotState s;
+  robot::JointTargets cmd = robot::zero_targets(robot::kQuadratotJoints);
+  robot::RobotState s = robot::sized_state(robot::kQuadratotJoints);
   for (int i = 0; i < 18; ++i) s = sup.cycle(Clock::now(), cmd, Clock::now());
   EXPECT_EQ(robot.reads_per_cycle(), 1u);  // one 16 ms READ fits in 80 % of a 25 ms cycle
   for (std::size_t j = 0; j < 9; ++j) EXPECT_FALSE(s.error_flags[j] & flags::no_response) << j;

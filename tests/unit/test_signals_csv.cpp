@@ -15,13 +15,13 @@ using ::testing::ThrowsMessage;
 
 namespace {
 
-const std::vector<std::string> kNames(std::begin(robot::kJointNames), std::end(robot::kJointNames));
+const std::vector<std::string> kNames(std::begin(robot::kQuadratotJointNames), std::end(robot::kQuadratotJointNames));
 
 sim::TrialSignals sample() {
   sim::TrialSignals s;
   for (int k = 0; k < 5; ++k) {
     s.time.push_back(k / 160.0);
-    robot::JointArray c{}, p{};
+    robot::JointArray c(robot::kQuadratotJoints), p(robot::kQuadratotJoints);
     for (std::size_t j = 0; j < c.size(); ++j) {
       const auto x = static_cast<double>(j);
       c[j] = std::sin(0.1 * k + x) / 3, p[j] = std::cos(0.3 * k * x) / 7;

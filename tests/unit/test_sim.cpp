@@ -37,7 +37,7 @@ double deg(double d) {
 using taugait::test::sine_gait;
 
 Controller still() {
-  return [](const robot::RobotState&) { return robot::JointArray{}; };
+  return [](const robot::RobotState&) { return robot::JointArray(robot::kQuadratotJoints); };
 }
 
 }  // namespace
@@ -52,9 +52,9 @@ TEST(RobotModel, MassJointsAndLimitsMatchTheRobot) {
   const RobotModel& m = setup().model;
   EXPECT_NEAR(m.total_mass(), 1.88, 0.005);
   EXPECT_EQ(m.links.size(), 10u);  // two torso halves + 4 legs x 2 segments
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
     const auto& js = m.joints[j];
-    EXPECT_EQ(js.name, robot::kJointNames[j]);
+    EXPECT_EQ(js.name, robot::kQuadratotJointNames[j]);
     const double limit = j == 8 ? deg(23) : deg(60);
     EXPECT_NEAR(js.lower, -limit, 1e-6) << js.name;
     EXPECT_NEAR(js.upper, limit, 1e-6) << js.name;
@@ -67,15 +67,18 @@ TEST(RobotModel, MassJointsAndLimitsMatchTheRobot) {
 
 TEST(RobotModel, BadUrdfIsNamed) {
   EXPECT_THROW(parse_robot_model("<robot name='x'>", "bad.urdf"), ModelError);
+  const std::string one_link =
+      "<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' "
+      "izz='1'/></inertial></link></robot>";
+  EXPECT_THAT([&] { parse_robot_model(one_link, "one-link.urdf", robot::quadratot_joint_names()); },
+              ThrowsMessage<ModelError>(HasSubstr("servo joint 'upper_left_hip' is missing")));
+  EXPECT_THAT([&] { parse_robot_model(one_link, "one-link.urdf"); },
+              ThrowsMessage<ModelError>(HasSubstr("one-link.urdf: 0 servo joints; a robot has 1 to 32")));
   EXPECT_THAT(
       [&] {
-        parse_robot_model(
-            "<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' "
-            "iyz='0' "
-            "izz='1'/></inertial></link></robot>",
-            "one-link.urdf");
+        parse_robot_model(one_link, "one-link.urdf", {"a", "a"});
       },
-      ThrowsMessage<ModelError>(HasSubstr("servo joint 'upper_left_hip' is missing")));
+      ThrowsMessage<ModelError>(HasSubstr("servo joint 'a' is named twice")));
 }
 
 TEST(RobotModel, UnphysicalUrdfValuesAreNamed) {
@@ -133,7 +136,7 @@ TEST(ServoModel, UnloadedSixtyDegreeMoveTakesTheDatasheetTime) {
   SimSetup s = setup();
   s.physics.gravity = 0;
   BulletRobot robot(s.model, s.servo, s.physics, 1600.0);  // 10x the control rate, for timing resolution
-  robot::JointTargets t;
+  robot::JointTargets t = robot::zero_targets(robot::kQuadratotJoints);
   t.position[1] = deg(60);
   std::vector<double> time{0}, q{0};
   for (int i = 0; i < 800; ++i) {
@@ -218,7 +221,7 @@ TEST(Trial, JointLimitsHoldUnderSaturatedCommands) {
   s.trial.fall_policy = FallPolicy::ignore;
   auto tick = std::make_shared<long>(0);
   const TrialResult r = run_trial(s, [tick](const robot::RobotState&) {
-    robot::JointArray q;
+    robot::JointArray q(robot::kQuadratotJoints);
     q.fill(((*tick)++ / 80) % 2 ? 5.0 : -5.0);  // far beyond every limit, flipping twice a second
     return q;
   });
@@ -231,7 +234,7 @@ TEST(Trial, JointLimitsHoldUnderSaturatedCommands) {
   std::size_t worst_joint = 0, beyond = 0, run = 0, longest_run = 0;
   for (const auto& pos : r.signals->position) {
     bool any = false;
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
       const double over = std::fabs(pos[j]) - setup().model.joints[j].upper;
       any = any || over > deg(1.0);
       if (over > worst) {
@@ -280,14 +283,14 @@ TEST(Trial, SettledStartIsOneStateHoweverItIsReached) {
   // Settled by hand, then saved: what the first call of settled_robot computes.
   BulletRobot by_hand(s.model, s.servo, s.physics, s.trial.control_rate);
   const auto ticks = std::lround(s.trial.settle_time * s.trial.control_rate);
-  for (long t = 0; t < ticks; ++t) by_hand.write(robot::JointTargets{});
+  for (long t = 0; t < ticks; ++t) by_hand.write(robot::zero_targets(robot::kQuadratotJoints));
   const auto first = settled_robot(s);   // settles
   const auto second = settled_robot(s);  // restores the cached state
   EXPECT_EQ(first->state_hash(), by_hand.state_hash());
   EXPECT_EQ(second->state_hash(), by_hand.state_hash());
   EXPECT_EQ(second->time(), by_hand.time());
   // Both continue alike (and differ from the hand-settled robot only by Bullet's contact cache).
-  robot::JointTargets step;
+  robot::JointTargets step = robot::zero_targets(robot::kQuadratotJoints);
   step.position.fill(0.2);
   for (int t = 0; t < 160; ++t) {
     first->write(step);
@@ -311,7 +314,7 @@ TEST(Trial, ATorsoOnTheGroundIsAFall) {
   SimSetup s = setup();
   // Every leg folded up: the body drops onto the ground.
   const TrialResult r = run_trial(s, [](const robot::RobotState&) {
-    robot::JointArray q;
+    robot::JointArray q(robot::kQuadratotJoints);
     q.fill(deg(60));
     q[8] = 0;
     return q;
@@ -351,7 +354,7 @@ TEST(SimConfig, UnknownKeysAndBadValuesAreNamed) {
               ThrowsMessage<config::ConfigError>(HasSubstr("key 'duraton': unknown setting")));
   EXPECT_THAT([&] { parse_trial_params("fall_policy: bounce\n", "trial.yaml"); },
               ThrowsMessage<config::ConfigError>(HasSubstr("'bounce' is not one of")));
-  EXPECT_THROW(parse_trial_params("legs: [[0, 9]]\n", "trial.yaml"), config::ConfigError);
+  EXPECT_THROW(parse_trial_params("legs: [[0, 32]]\n", "trial.yaml"), config::ConfigError);
   EXPECT_THROW(load_physics_params("/nonexistent.yaml"), config::ConfigError);
 }
 
@@ -363,8 +366,9 @@ TEST(Trial, CommandLatencyDeliversEachCommandThatManyTicksLater) {
   const TrialResult delayed = run_trial(late, sine_gait(0.5, 1.32));
   auto gait = sine_gait(0.5, 1.32);
   auto tick = std::make_shared<long>(0);
-  const TrialResult shifted = run_trial(
-      setup(), [gait, tick](const robot::RobotState& s) { return (*tick)++ < 2 ? robot::JointArray{} : gait(s); });
+  const TrialResult shifted = run_trial(setup(), [gait, tick](const robot::RobotState& s) {
+    return (*tick)++ < 2 ? robot::JointArray(robot::kQuadratotJoints) : gait(s);
+  });
   EXPECT_EQ(delayed.state_hash, shifted.state_hash);
   EXPECT_EQ(delayed.fitness, shifted.fitness);
   EXPECT_NE(delayed.state_hash, run_trial(setup(), sine_gait(0.5, 1.32)).state_hash);

@@ -30,7 +30,7 @@ namespace {
 const fs::path kSource(TAUGAIT_SOURCE_DIR);
 
 std::vector<std::string> quadratot_joints() {
-  return {std::begin(robot::kJointNames), std::end(robot::kJointNames)};
+  return {std::begin(robot::kQuadratotJointNames), std::end(robot::kQuadratotJointNames)};
 }
 
 gait::SubstrateView quadratot_view() {

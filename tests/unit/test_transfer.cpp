@@ -21,12 +21,13 @@ JointSignals constant(std::size_t ticks, double command, double position, double
   JointSignals s;
   for (std::size_t k = 0; k < ticks; ++k) {
     s.time.push_back(static_cast<double>(k) * dt);
-    taugait::robot::JointArray c{}, p{};
+    taugait::robot::JointArray c(taugait::robot::kQuadratotJoints), p(taugait::robot::kQuadratotJoints);
     c.fill(command);
     p.fill(position);
     s.command.push_back(c);
     s.position.push_back(p);
   }
+  s.joint_names = taugait::robot::quadratot_joint_names();
   return s;
 }
 }  // namespace
@@ -55,8 +56,8 @@ TEST(Transfer, TheSignalsFileIsReadAndABadOneNamed) {
     std::ofstream f(path);
     f << "time";
     // A file from before the base quaternion was recorded: it still reads.
-    for (const char* n : taugait::robot::kJointNames) f << ",command_" << n;
-    for (const char* n : taugait::robot::kJointNames) f << ",position_" << n;
+    for (const char* n : taugait::robot::kQuadratotJointNames) f << ",command_" << n;
+    for (const char* n : taugait::robot::kQuadratotJointNames) f << ",position_" << n;
     f << ",base_x,base_y,base_z\n";
     for (int k = 0; k < 3; ++k) {
       f << k * 0.00625;
@@ -65,13 +66,13 @@ TEST(Transfer, TheSignalsFileIsReadAndABadOneNamed) {
       f << ",0,0,0\n";
     }
   }
-  const JointSignals s = read_signals_csv(path);
+  const JointSignals s = read_signals_csv(path, taugait::robot::quadratot_joint_names());
   ASSERT_EQ(s.time.size(), 3u);
   EXPECT_DOUBLE_EQ(s.time[2], 0.0125);
   EXPECT_DOUBLE_EQ(s.command[1][4], 0.4);
   EXPECT_DOUBLE_EQ(s.position[1][4], -0.4);
   std::ofstream(path, std::ios::app) << "0.01875,1,2\n";
-  EXPECT_THAT([&] { read_signals_csv(path); },
+  EXPECT_THAT([&] { read_signals_csv(path, taugait::robot::quadratot_joint_names()); },
               ThrowsMessage<taugait::evolution::InvalidInput>(
                   HasSubstr(path + ":5: 3 cells, the header has 22: no value for 'position_upper_left_hip'")));
 }

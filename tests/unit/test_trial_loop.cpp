@@ -23,7 +23,7 @@ struct FakeRobot : sim::TrialRobot {
   std::vector<robot::JointTargets> written;
   std::vector<double> times, periods;
   std::uint64_t fail_at = 0, stop_at = 0;
-  robot::RobotState state;
+  robot::RobotState state = robot::sized_state(robot::kQuadratotJoints);
 
   FakeRobot() { state.base = robot::BasePose{}; }
   sim::TrialStatus start(robot::RobotState& s) override {
@@ -60,7 +60,7 @@ sim::TrialParams params() {
 sim::Controller counting() {
   auto k = std::make_shared<double>(0);
   return [k](const robot::RobotState&) {
-    robot::JointArray q;
+    robot::JointArray q(robot::kQuadratotJoints);
     q.fill(++*k);
     return q;
   };

@@ -19,11 +19,11 @@ namespace {
 // A trial of `ticks` at 160 Hz in which every joint follows a 1 Hz sine of 0.3 rad, except the
 // joints in `still`, and the base moves +1 mm per tick in x.
 sim::TrialResult score(sim::TrialParams p, long ticks, const std::vector<int>& still = {}) {
-  robot::RobotState s;
+  robot::RobotState s = robot::sized_state(robot::kQuadratotJoints);
   s.base = robot::BasePose{};
   sim::TrialScorer scorer(p, s);
   for (long t = 1; t <= ticks; ++t) {
-    robot::JointArray q{};
+    robot::JointArray q(robot::kQuadratotJoints);
     for (std::size_t j = 0; j < q.size(); ++j)
       if (std::find(still.begin(), still.end(), static_cast<int>(j)) == still.end())
         q[j] = 0.3 * std::sin(2 * M_PI * 1.0 * static_cast<double>(t) / 160);
@@ -71,12 +71,12 @@ TEST(TrialOptions, AStillLegFailsTheTrialOnlyWhenAsked) {
 // A 1.3 Hz hip rhythm through the scorer, all joints alike: amplitude a(t) (rad) at time t (s).
 template <class Amplitude>
 sim::TrialResult score_rhythm(const sim::TrialParams& p, Amplitude a) {
-  robot::RobotState s;
+  robot::RobotState s = robot::sized_state(robot::kQuadratotJoints);
   s.base = robot::BasePose{};
   sim::TrialScorer scorer(p, s);
   for (long t = 1; t <= 960; ++t) {
     const double time = static_cast<double>(t) / 160;
-    robot::JointArray q{};
+    robot::JointArray q(robot::kQuadratotJoints);
     q.fill(a(time) * std::sin(2 * M_PI * 1.3 * time));
     s.time = time;
     s.position = q;
@@ -125,7 +125,7 @@ TEST(TrialOptions, TheFrequencyRuleParsesAndABadOneIsNamed) {
 
 TEST(TrialOptions, CommandAveragingHoldsTheMeanOfFourTicks) {
   sim::CommandAverager every(1), four(4);
-  robot::JointArray x{};
+  robot::JointArray x(robot::kQuadratotJoints);
   x[0] = 5;
   EXPECT_EQ(every.push(x)[0], 5.0);
   const double ticks[] = {1, 2, 3, 6, 10, 10, 10, 10};

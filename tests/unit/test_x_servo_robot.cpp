@@ -24,7 +24,7 @@ HardwareConfig x_config() {
   HardwareConfig c;
   c.startup_timeout = 0.2;
   c.baud = 57600;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
     c.joints[j].id = static_cast<std::uint8_t>(j + 1);
     c.joints[j].model = &robot::servo_model("XL430-W250");
   }
@@ -94,21 +94,21 @@ TEST(XRunning, OneSyncReadPerCycleReadsEveryServoAndGoalsMoveThem) {
   Rig rig;
   ServoRobot robot(rig.bus, x_config());
   ASSERT_TRUE(robot.start().missing.empty());
-  robot::JointTargets t;
+  robot::JointTargets t = robot::zero_targets(robot::kQuadratotJoints);
   t.position[2] = 0.5;
   const std::size_t before = rig.bus.counters().transactions;
   robot.write(t);
   robot.read();
   EXPECT_EQ(rig.bus.counters().transactions - before, 1u);  // nine servos, one transaction
-  EXPECT_EQ(robot.reads_per_cycle(), robot::kJointCount);
-  robot::RobotState s;
+  EXPECT_EQ(robot.reads_per_cycle(), robot::kQuadratotJoints);
+  robot::RobotState s = robot::sized_state(robot::kQuadratotJoints);
   for (int i = 0; i < 400 && std::fabs(s.position[2] - 0.5) > 0.0016; ++i) {  // 1 rad/s ramp: 0.5 s
     robot.write(t);
     s = robot.read();
     std::this_thread::sleep_for(5ms);
   }
   EXPECT_NEAR(s.position[2], 0.5, 2 * 3.14159265358979 / 4096);
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  for (std::size_t j = 0; j < robot::kQuadratotJoints; ++j) {
     EXPECT_EQ(s.error_flags[j] & (flags::no_response | flags::not_started), 0) << j;
     EXPECT_DOUBLE_EQ(s.voltage[j], 12.0);
   }
@@ -156,7 +156,7 @@ TEST(XRunning, HeatIsAnAlarmAndTheSupervisorCrouchesTheOthers) {
   ServoRobot robot(rig.bus, x_config(), clock.now());
   ASSERT_TRUE(robot.start().missing.empty());
   BusSupervisor sup(robot, clock.t);
-  robot::JointTargets t;
+  robot::JointTargets t = robot::zero_targets(robot::kQuadratotJoints);
   sup.cycle(clock.t, t, clock.t);
   rig.servo(8, [](VirtualXServo& s) {
     s.set_temperature(80);  // above the servo's own 72 deg C limit: it latches overheating and lets go

@@ -148,8 +148,8 @@ TEST_F(ViewPage, LiveItDrawsTheUrdfAndFollowsTheSimulatedTrial) {
   for (const auto& sample : published)
     if (sample["seq"].as<std::uint64_t>() == seq) match = &sample;
   ASSERT_NE(match, nullptr) << "seq " << seq << " was never published";
-  for (std::size_t j = 0; j < taugait::robot::kJointCount; ++j) {
-    const std::string name = taugait::robot::kJointNames[j];
+  for (std::size_t j = 0; j < taugait::robot::kQuadratotJoints; ++j) {
+    const std::string name = taugait::robot::kQuadratotJointNames[j];
     EXPECT_NEAR(shown["angles"][name].get<double>(), (*match)["position"][j].as<double>(), 1e-6) << name;
   }
 }
@@ -181,18 +181,18 @@ TEST_F(ViewPage, ReplaySeekToTwoSecondsPosesTheRobotFromThatRow) {
     if (v[0] - t0 > 2.0) break;
     row_at_2 = v;
   }
-  ASSERT_EQ(row_at_2.size(), 1 + 2 * taugait::robot::kJointCount + 3 + 4u);
+  ASSERT_EQ(row_at_2.size(), 1 + 2 * taugait::robot::kQuadratotJoints + 3 + 4u);
 
   page.eval("taugait.pause(), taugait.seek(2.0)");
   ASSERT_TRUE(page.wait("taugait.lastState && Math.abs(taugait.lastState.time - 2.0) < 0.01", 20000));
   const auto shown =
       page.eval("({state: taugait.lastState, angles: taugait.sceneJointAngles(), pose: taugait.scenePose()})");
   EXPECT_NEAR(shown["state"]["time"].get<double>(), row_at_2[0] - t0, 1e-9);
-  for (std::size_t j = 0; j < taugait::robot::kJointCount; ++j) {
-    const std::string name = taugait::robot::kJointNames[j];
-    EXPECT_NEAR(shown["angles"][name].get<double>(), row_at_2[1 + taugait::robot::kJointCount + j], 1e-6) << name;
+  for (std::size_t j = 0; j < taugait::robot::kQuadratotJoints; ++j) {
+    const std::string name = taugait::robot::kQuadratotJointNames[j];
+    EXPECT_NEAR(shown["angles"][name].get<double>(), row_at_2[1 + taugait::robot::kQuadratotJoints + j], 1e-6) << name;
   }
-  const std::size_t base = 1 + 2 * taugait::robot::kJointCount;
+  const std::size_t base = 1 + 2 * taugait::robot::kQuadratotJoints;
   for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(shown["pose"]["position"][k].get<double>(), row_at_2[base + k], 1e-6);
   for (std::size_t k = 0; k < 4; ++k)
     EXPECT_NEAR(shown["pose"]["orientation"][k].get<double>(), row_at_2[base + 3 + k], 1e-6);
@@ -206,7 +206,7 @@ TEST_F(ViewPage, RenderMakesAnAnimationOfEveryFrame) {
   {
     taugait::sim::TrialSignals s;  // 1 s at 160 Hz, a knee swinging, the torso moving on
     for (int k = 0; k <= 160; ++k) {
-      taugait::robot::JointArray q{};
+      taugait::robot::JointArray q(taugait::robot::kQuadratotJoints);
       q[1] = 0.5 * std::sin(6.28 * k / 160.0);
       s.time.push_back(k / 160.0);
       s.command.push_back(q);
@@ -215,8 +215,8 @@ TEST_F(ViewPage, RenderMakesAnAnimationOfEveryFrame) {
       s.base_orientation.push_back({0, 0, 0, 1});
     }
     std::ofstream f(csv);
-    taugait::sim::write_signals_csv(f, s,
-                                    {std::begin(taugait::robot::kJointNames), std::end(taugait::robot::kJointNames)});
+    taugait::sim::write_signals_csv(
+        f, s, {std::begin(taugait::robot::kQuadratotJointNames), std::end(taugait::robot::kQuadratotJointNames)});
   }
   for (const std::string ext : {"gif", "mp4"}) {
     const std::string out = ::testing::TempDir() + "/render." + ext;

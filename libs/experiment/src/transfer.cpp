@@ -12,16 +12,16 @@
 
 namespace taugait::experiment {
 
-JointSignals read_signals_csv(const std::string& path) {
+JointSignals read_signals_csv(const std::string& path, const std::vector<std::string>& joint_names) {
   sim::SignalsFile file;
   try {
-    file = sim::read_signals_csv(path, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
+    file = sim::read_signals_csv(path, joint_names);
   } catch (const std::invalid_argument& e) {
     throw BadInput(std::string(e.what()) + " (expected a `taugait run --csv` file)");
   }
   if (!file.has_command)
     throw BadInput("'" + path + "' has no command_<joint> columns (expected a `taugait run --csv` file)");
-  return {std::move(file.signals.time), std::move(file.signals.command), std::move(file.signals.position)};
+  return {std::move(file.signals.time), std::move(file.signals.command), std::move(file.signals.position), joint_names};
 }
 
 TransferComparison compare_signals(const JointSignals& sim, const JointSignals& servos, double from_time) {
@@ -33,12 +33,17 @@ TransferComparison compare_signals(const JointSignals& sim, const JointSignals& 
   if (start >= end)
     throw BadInput(fmt::format("no ticks to compare from {} s (the signals have {} and {} ticks)", from_time,
                                sim.time.size(), servos.time.size()));
+  if (sim.joint_names != servos.joint_names)
+    throw BadInput(fmt::format("the signals are of two robots ({} and {} joints, or joints named otherwise)",
+                               sim.joint_names.size(), servos.joint_names.size()));
+  const std::size_t joints = sim.joint_names.size();
   TransferComparison c;
   c.ticks = end - start;
-  robot::JointArray sum_joint{};
+  c.joint_names = sim.joint_names;
+  robot::JointArray sum_joint(joints);
   double pos = 0, cmd = 0, sim_track = 0, servo_track = 0;
   for (std::size_t k = start; k < end; ++k) {
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    for (std::size_t j = 0; j < joints; ++j) {
       const double d = sim.position[k][j] - servos.position[k][j];
       sum_joint[j] += d * d;
       pos += d * d;
@@ -47,8 +52,9 @@ TransferComparison compare_signals(const JointSignals& sim, const JointSignals& 
       servo_track += std::pow(servos.command[k][j] - servos.position[k][j], 2);
     }
   }
-  const double n = static_cast<double>(c.ticks), nj = n * robot::kJointCount;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) c.position_rms_joint[j] = std::sqrt(sum_joint[j] / n);
+  const double n = static_cast<double>(c.ticks), nj = n * static_cast<double>(joints);
+  c.position_rms_joint = robot::JointArray(joints);
+  for (std::size_t j = 0; j < joints; ++j) c.position_rms_joint[j] = std::sqrt(sum_joint[j] / n);
   c.position_rms = std::sqrt(pos / nj);
   c.command_rms = std::sqrt(cmd / nj);
   c.sim_tracking_rms = std::sqrt(sim_track / nj);

@@ -48,7 +48,8 @@ namespace {
 std::string transfer_csv(const std::vector<TransferRow>& rows) {
   std::ostringstream csv;
   csv << "run,sim_F,sim_F_d,sim_F_m,servo_F_m,ticks,position_rms,command_rms,sim_tracking_rms,servo_tracking_rms";
-  for (const char* n : robot::kJointNames) csv << ",position_rms_" << n;
+  if (!rows.empty())
+    for (const auto& n : rows.front().comparison.joint_names) csv << ",position_rms_" << n;
   csv << "\n";
   for (const TransferRow& r : rows) {
     const TransferComparison& c = r.comparison;

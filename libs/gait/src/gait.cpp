@@ -12,8 +12,8 @@ GaitSetup load_gait_setup(ev::Method method, const std::string& config_dir) {
   const config::ConfigSet configs(config_dir);
   GaitSetup s;
   s.method = method;
-  s.layout = load_gait_substrate(configs.substrate());
   s.sim = sim::load_sim_setup(configs.root().string());
+  s.layout = load_gait_substrate(configs.substrate(), s.sim.model.joint_count());
   if (s.layout.tick_rate != s.sim.trial.control_rate) {
     throw BadInput("substrate tick_rate " + std::to_string(s.layout.tick_rate) +
                    " Hz differs from the trial's control_rate " + std::to_string(s.sim.trial.control_rate) + " Hz");
@@ -27,13 +27,11 @@ std::vector<JointRange> joint_ranges(const sim::RobotModel& model) {
   return r;
 }
 
-robot::JointArray seam_targets(const std::vector<double>& targets) {
-  if (targets.size() != robot::kJointCount)
+robot::JointArray seam_targets(const std::vector<double>& targets, std::size_t joints) {
+  if (targets.size() != joints)
     throw BadInput("the substrate drives " + std::to_string(targets.size()) + " joints; the robot has " +
-                   std::to_string(robot::kJointCount));
-  robot::JointArray a;
-  std::copy(targets.begin(), targets.end(), a.begin());
-  return a;
+                   std::to_string(joints));
+  return {targets.begin(), targets.end()};
 }
 
 GaitController make_controller(const ev::Genome& genome, const GaitSetup& setup) {
@@ -48,7 +46,9 @@ sim::TrialResult run_substrate_trial(const ev::SubstrateSpec& spec, const GaitSe
   auto controller = std::make_shared<GaitController>(spec, setup.layout, joint_ranges(setup.sim.model));
   sim::SimSetup s = setup.sim;
   s.trial.record_signals = s.trial.record_signals || record_signals;
-  return sim::run_trial(s, [controller](const robot::RobotState&) { return seam_targets(controller->step()); });
+  const std::size_t joints = setup.sim.model.joint_count();
+  return sim::run_trial(
+      s, [controller, joints](const robot::RobotState&) { return seam_targets(controller->step(), joints); });
 }
 
 ev::GenomeEvaluator gait_evaluator(GaitSetup setup) {

@@ -53,7 +53,7 @@ void check_joint_roles(const ev::SubstrateLayout& l, std::size_t joints, const s
 
 ev::SubstrateLayout load_gait_substrate(const std::filesystem::path& file, std::size_t joints) {
   ev::SubstrateLayout l = ev::load_substrate_layout(file);
-  check_joint_roles(l, joints, file.string());
+  check_joint_roles(l, joints == 0 ? l.outputs.size() : joints, file.string());
   return l;
 }
 

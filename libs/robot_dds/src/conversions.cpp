@@ -21,19 +21,13 @@ static_assert(robot::flags::voltage == msg::JOINT_ERROR_VOLTAGE &&
               robot::flags::torque_off == msg::JOINT_FLAG_TORQUE_OFF &&
               robot::flags::not_started == msg::JOINT_FLAG_NOT_STARTED &&
               robot::flags::safety_hold == msg::JOINT_FLAG_SAFETY_HOLD);
-static_assert(robot::kJointCount >= 1 && robot::kJointCount <= msg::JOINT_MAX);
+static_assert(robot::kMaxJoints == msg::JOINT_MAX);
 
 namespace {
 
-template <class T, std::size_t N>
-std::vector<T> sequence(const std::array<T, N>& values) {
+template <class T>
+std::vector<T> sequence(const robot::JointValues<T>& values) {
   return std::vector<T>(values.begin(), values.end());
-}
-
-// Copies a checked sequence into the seam's array (sizes already equal).
-template <class T, std::size_t N>
-void copy(const std::vector<T>& from, std::array<T, N>& to) {
-  std::copy(from.begin(), from.end(), to.begin());
 }
 
 }  // namespace
@@ -51,15 +45,16 @@ void stamp_now(std::int32_t& sec, std::uint32_t& nanosec) {
   nanosec = static_cast<std::uint32_t>(ts.tv_nsec);
 }
 
-CheckedCommand check_command(const msg::JointCommand& cmd) {
+CheckedCommand check_command(const msg::JointCommand& cmd, std::size_t joints) {
   CheckedCommand out;
-  out.problem = joint_count_problem("position", cmd.position().size());
+  out.problem = joint_count_problem("position", cmd.position().size(), joints);
   if (out.problem.empty() && (cmd.has_speed() || !cmd.speed().empty()))
-    out.problem = joint_count_problem("speed", cmd.speed().size());
+    out.problem = joint_count_problem("speed", cmd.speed().size(), joints);
   if (!out.problem.empty()) return out;
   robot::JointTargets t;
   t.seq = cmd.seq();
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+  t.position = robot::JointArray(joints);
+  for (std::size_t j = 0; j < joints; ++j) {
     if (!std::isfinite(cmd.position()[j])) {
       out.problem = "position[" + std::to_string(j) + "] is " + (std::isnan(cmd.position()[j]) ? "NaN" : "infinite");
       return out;
@@ -67,8 +62,8 @@ CheckedCommand check_command(const msg::JointCommand& cmd) {
     t.position[j] = cmd.position()[j];
   }
   if (cmd.has_speed()) {
-    robot::JointArray speed;
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    robot::JointArray speed(joints);
+    for (std::size_t j = 0; j < joints; ++j) {
       if (!std::isfinite(cmd.speed()[j])) {
         out.problem = "speed[" + std::to_string(j) + "] is not finite";
         return out;
@@ -125,24 +120,24 @@ msg::Odometry to_odometry(const robot::RobotState& s, std::uint64_t seq, const s
   return o;
 }
 
-CheckedState check_joint_state(const msg::JointState& m) {
+CheckedState check_joint_state(const msg::JointState& m, std::size_t joints) {
   CheckedState out;
   const std::pair<std::string_view, std::size_t> sizes[] = {
       {"position", m.position().size()}, {"velocity", m.velocity().size()},
       {"load", m.load().size()},         {"temperature", m.temperature().size()},
       {"voltage", m.voltage().size()},   {"error_flags", m.error_flags().size()}};
   for (const auto& [field, size] : sizes) {
-    out.problem = joint_count_problem(field, size);
+    out.problem = joint_count_problem(field, size, joints);
     if (!out.problem.empty()) return out;
   }
   robot::RobotState s;
   s.command_seq = m.command_seq();
-  copy(m.position(), s.position);
-  copy(m.velocity(), s.velocity);
-  copy(m.load(), s.load);
-  copy(m.temperature(), s.temperature);
-  copy(m.voltage(), s.voltage);
-  copy(m.error_flags(), s.error_flags);
+  s.position = {m.position().begin(), m.position().end()};
+  s.velocity = {m.velocity().begin(), m.velocity().end()};
+  s.load = {m.load().begin(), m.load().end()};
+  s.temperature = {m.temperature().begin(), m.temperature().end()};
+  s.voltage = {m.voltage().begin(), m.voltage().end()};
+  s.error_flags = {m.error_flags().begin(), m.error_flags().end()};
   out.state = s;
   return out;
 }

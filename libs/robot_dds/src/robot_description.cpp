@@ -15,23 +15,23 @@
 
 namespace taugait::robot_dds {
 
-msg::RobotDescription describe_robot(const std::string& robot, const std::string& source) {
+msg::RobotDescription describe_robot(const std::string& robot, const std::vector<std::string>& joint_names,
+                                     const std::string& source) {
   msg::RobotDescription d;
   d.robot(robot);
-  for (const char* name : robot::kJointNames) d.joint_names().push_back(name);
+  for (const auto& name : joint_names) d.joint_names().push_back(name);
   d.source(source);
   return d;
 }
 
-std::string robot_description_problem(const msg::RobotDescription& d) {
+std::string robot_description_problem(const msg::RobotDescription& d, const std::vector<std::string>& joint_names) {
   const auto& names = d.joint_names();
   const std::string who = fmt::format("'{}' from '{}'", d.robot().to_string(), d.source().to_string());
-  if (names.size() != robot::kJointCount)
-    return fmt::format("{} has {} joints; this robot has {}", who, names.size(), robot::kJointCount);
+  if (names.size() != joint_names.size())
+    return fmt::format("{} has {} joints; this robot has {}", who, names.size(), joint_names.size());
   for (std::size_t j = 0; j < names.size(); ++j)
-    if (names[j].to_string() != robot::kJointNames[j])
-      return fmt::format("joint {} is '{}' in {}; here it is '{}'", j, names[j].to_string(), who,
-                         robot::kJointNames[j]);
+    if (names[j].to_string() != joint_names[j])
+      return fmt::format("joint {} is '{}' in {}; here it is '{}'", j, names[j].to_string(), who, joint_names[j]);
   return {};
 }
 

@@ -30,11 +30,12 @@ std::string read_text(const std::filesystem::path& path) {
 
 }  // namespace
 
-sensor_msgs::msg::JointStateMessage to_ros_joint_state(const robot::RobotState& state, std::int32_t sec,
+sensor_msgs::msg::JointStateMessage to_ros_joint_state(const robot::RobotState& state,
+                                                       const std::vector<std::string>& joint_names, std::int32_t sec,
                                                        std::uint32_t nanosec) {
   sensor_msgs::msg::JointStateMessage m;
   m.header(header("", sec, nanosec));  // joint states name their joints, not a frame
-  m.name().assign(std::begin(robot::kJointNames), std::end(robot::kJointNames));
+  m.name() = joint_names;
   m.position().assign(state.position.begin(), state.position.end());
   m.velocity().assign(state.velocity.begin(), state.velocity.end());
   m.effort().assign(state.load.begin(), state.load.end());
@@ -73,6 +74,7 @@ struct RosMirror::Impl {
   dds::Writer<tf2_msgs::msg::TFMessage> tf;
   dds::Writer<std_msgs::msg::StringMessage> description;
   std::string odom_frame, base_frame;
+  std::vector<std::string> joint_names;
 
   // QoS roles from the topic table: ros_stream, ros_stream, latched.
   Impl(dds::Participant& p, const RosMirrorOptions& o, const std::string& urdf)
@@ -80,7 +82,8 @@ struct RosMirror::Impl {
         tf(p, msg::kRosTfTopic),
         description(p, msg::kRosRobotDescriptionTopic),
         odom_frame(o.odom_frame),
-        base_frame(urdf_root_link(urdf, o.urdf.string())) {}
+        base_frame(urdf_root_link(urdf, o.urdf.string())),
+        joint_names(o.joint_names) {}
 };
 
 RosMirror::RosMirror(dds::Participant& participant, const RosMirrorOptions& options) {
@@ -94,7 +97,7 @@ RosMirror::RosMirror(dds::Participant& participant, const RosMirrorOptions& opti
 RosMirror::~RosMirror() = default;
 
 void RosMirror::publish(const robot::RobotState& state, std::int32_t sec, std::uint32_t nanosec) {
-  impl_->joint_states.write(to_ros_joint_state(state, sec, nanosec));
+  impl_->joint_states.write(to_ros_joint_state(state, impl_->joint_names, sec, nanosec));
   if (auto tf = to_ros_tf(state, impl_->odom_frame, impl_->base_frame, sec, nanosec)) impl_->tf.write(*tf);
 }
 

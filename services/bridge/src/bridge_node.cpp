@@ -104,9 +104,8 @@ struct Hardware {  // port, bus, robot and supervisor, rebuilt when the port com
       // Not one answer, three times over: whatever is on the port is not a robot we can drive
       // (or it has hung). One silent attempt may be a busy host.
       hw::StartReport report = robot->start();
-      for (int attempt = 1; attempt < 3 && report.missing.size() == robot::kJointCount; ++attempt)
-        report = robot->start();
-      if (report.missing.size() == robot::kJointCount) throw hw::SerialError("no servo answers on " + c.port);
+      for (int attempt = 1; attempt < 3 && report.missing.size() == c.joint_count(); ++attempt) report = robot->start();
+      if (report.missing.size() == c.joint_count()) throw hw::SerialError("no servo answers on " + c.port);
       timing.return_delay_us = 0;
       robot->bus().set_timing(timing);
       for (const auto& n : report.notes) spdlog::info("{}", n);
@@ -116,11 +115,11 @@ struct Hardware {  // port, bus, robot and supervisor, rebuilt when the port com
       if (!report.missing.empty() && c.missing_servo == hw::MissingServo::refuse) {
         refused = true;
         robot->torque_off();
-        throw hw::SerialError(
-            fmt::format("{} of 9 servos did not answer and missing_servo is refuse", report.missing.size()));
+        throw hw::SerialError(fmt::format("{} of {} servos did not answer and missing_servo is refuse",
+                                          report.missing.size(), c.joint_count()));
       }
       spdlog::info("start-up: {} servos held where they are in {:.0f} ms, {} EEPROM bytes written",
-                   robot::kJointCount - report.missing.size(),
+                   c.joint_count() - report.missing.size(),
                    std::chrono::duration<double, std::milli>(report.took).count(), report.eeprom_bytes);
       supervisor = std::make_unique<hw::BusSupervisor>(*robot, Clock::now());
       if (failures) spdlog::info("serial port {} is back after {} failed attempt(s)", c.port, failures);
@@ -255,9 +254,16 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   dds::Writer<msg::JointState> states(participant, msg::kJointStateTopic, wo);
   const std::filesystem::path urdf = bridge_urdf(o);
   std::unique_ptr<robot_dds::RosMirror> mirror;
-  if (o.ros_mirror) mirror = std::make_unique<robot_dds::RosMirror>(participant, robot_dds::RosMirrorOptions{urdf});
-  const robot_dds::RobotDescriptionWriter description(participant,
-                                                      robot_dds::describe_robot(robot_name_of(urdf), o.source));
+  std::vector<std::string> joint_names;
+  for (std::size_t j = 0; j < config.joint_count(); ++j) joint_names.push_back(config.joint_name(j));
+  if (o.ros_mirror) {
+    robot_dds::RosMirrorOptions mirror_options;
+    mirror_options.urdf = urdf;
+    mirror_options.joint_names = joint_names;
+    mirror = std::make_unique<robot_dds::RosMirror>(participant, mirror_options);
+  }
+  const robot_dds::RobotDescriptionWriter description(
+      participant, robot_dds::describe_robot(robot_name_of(urdf), joint_names, o.source));
 
   // The bus runs in its own thread at cycle_rate; this thread publishes the newest reading at
   // 160 Hz, so a slow bus cycle never delays joint_state past its deadline (which would hand the
@@ -293,7 +299,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   while (!stopping() && !h.refused && !ready_failed) {
     msg::JointCommand cmd;
     while (commands.take(cmd)) {
-      auto checked = robot_dds::check_command(cmd);
+      auto checked = robot_dds::check_command(cmd, config.joint_count());
       if (checked.targets)
         mailbox.command(*checked.targets);
       else if (rejected++ % 100 == 0)

@@ -231,8 +231,8 @@ void add_calibrate_command(CLI::App* bus, int& status) {
     calibrated.baud = hw::load_hardware_config(source).baud;
     hw::save_hardware_config(calibrated, *out,
                              "calibrated by `taugait bus calibrate` on " + now_text() + " from " + source);
-    for (std::size_t j = 0; j < robot::kJointCount; ++j)
-      std::cout << fmt::format("{:<17} servo {:>3}  offset {:+.4f} rad ({:+.1f} deg)\n", robot::kJointNames[j],
+    for (std::size_t j = 0; j < c.joint_count(); ++j)
+      std::cout << fmt::format("{:<17} servo {:>3}  offset {:+.4f} rad ({:+.1f} deg)\n", c.joint_name(j),
                                int(c.joints[j].id), calibrated.joints[j].offset,
                                calibrated.joints[j].offset * 180 / 3.14159265358979323846);
     std::cout << "written to " << *out << "\n";
@@ -258,7 +258,7 @@ void add_monitor_command(CLI::App* bus, int& status) {
           fmt::format("{} at {} bps, Protocol {}, {}\n{:<17} {:>3} {:>6} {:>8} {:>6} {:>{}} {:>6} {:>5}  {}\n", c.port,
                       c.baud, int(mo->protocol_for(c)), now_text(), "joint", "id", "torque", "pos rad", "units", "load",
                       tool.ax ? 6 : 8, "volt", "temp", "errors");
-      for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      for (std::size_t j = 0; j < c.joint_count(); ++j) {
         const auto& joint = c.joints[j];
         std::string row;
         if (tool.ax) {
@@ -278,8 +278,7 @@ void add_monitor_command(CLI::App* bus, int& status) {
           row = fmt::format("{:>6} {:>+8.3f} {:>6} {:>8} {:>5.1f}V {:>4}C  {}", r->torque ? "on" : "off", rad,
                             r->position, load, r->voltage, r->temperature, hw::hardware_error_names(r->hardware_error));
         }
-        table +=
-            fmt::format("{:<17} {:>3} {}\n", robot::kJointNames[j], int(joint.id), row.empty() ? " (no answer)" : row);
+        table += fmt::format("{:<17} {:>3} {}\n", c.joint_name(j), int(joint.id), row.empty() ? " (no answer)" : row);
       }
       std::cout << (tty ? "\x1b[H\x1b[2J" : "") << table << std::flush;
       if (*count == 0 || n + 1 < *count)

@@ -37,6 +37,7 @@
 #include <taugait/experiment/study_resume.hpp>
 #include <taugait/experiment/study_runner.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
+#include <taugait/sim/robot_model.hpp>
 #include <taugait/sim/sim_config.hpp>
 #include <taugait/view/render.hpp>
 #include <taugait/view/view_node.hpp>
@@ -92,7 +93,9 @@ bool animate_best_champions(const fs::path& dir, const ex::StudyAnalysis& a) {
     if (!best.shown) continue;
     o.out = dir / ex::champion_animation(method);
     try {
-      view::ReplayTimeline t = view::load_replay(dir / "analysis" / "signals" / (best.shown->run.id() + ".csv"));
+      view::ReplayTimeline t =
+          view::load_replay(dir / "analysis" / "signals" / (best.shown->run.id() + ".csv"),
+                            sim::load_robot_model(config::ConfigSet(a.plan.config_dir).robot_urdf()).joint_names());
       t.file = best.shown->run.id();  // the page's title, not a machine's path
       view::render_animation(t, o);
       std::cerr << "animated " << method << "'s best champion: " << o.out.string() << "\n";

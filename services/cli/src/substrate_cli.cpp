@@ -42,14 +42,15 @@ int generate(const GenerateOptions& o) {
   const config::ConfigSet configs;
   const fs::path urdf = o.urdf.empty() ? configs.robot_urdf() : fs::path(o.urdf);
   const fs::path like = o.like.empty() ? configs.substrate() : fs::path(o.like);
+  const sim::KinematicTree tree = sim::load_kinematic_tree(urdf);
   std::vector<std::string> order = o.joints;
-  if (order.empty()) order.assign(std::begin(robot::kJointNames), std::end(robot::kJointNames));
+  if (order.empty()) order = sim::servo_joint_order(tree);
 
   gait::SubstrateView view;
   view.right = gait::parse_axis(o.right);
   view.up = gait::parse_axis(o.up);
   view.extent = o.extent;
-  const gait::GeneratedSubstrate g = gait::generate_substrate(sim::load_kinematic_tree(urdf), order, view);
+  const gait::GeneratedSubstrate g = gait::generate_substrate(tree, order, view);
 
   // The scalar parameters (thresholds, delays, rates) come from an existing layout; the cells are new.
   evolution::SubstrateLayout layout = gait::load_gait_substrate(like);
@@ -75,10 +76,6 @@ int generate(const GenerateOptions& o) {
   if (g.mirrored)
     std::cerr << "note: right x up points down, so the grid shows the robot seen from below (a mirror image of the "
                  "top view)\n";
-  if (order.size() != robot::kJointCount)
-    std::cerr << fmt::format(
-        "note: taugait's trials and messages run robots of {} joints for now; this layout has {}\n", robot::kJointCount,
-        order.size());
   return 0;
 }
 
@@ -93,7 +90,9 @@ void add_substrate_commands(CLI::App& app, int& status) {
       "Draw a substrate layout from a URDF's joints seen from above: legs by side, front to back, each leg's first "
       "joint on the outer row, body joints and sin/cos in the middle column");
   g->add_option("--urdf", o->urdf, "Robot [default: the built-in robot/quadratot.urdf]")->check(CLI::ExistingFile);
-  g->add_option("--joints", o->joints, "The joints in servo order, comma-separated [default: the Quadratot's nine]")
+  g->add_option("--joints", o->joints,
+                "The joints in servo order, comma-separated [default: the URDF's movable joints, depth first; the "
+                "Quadratot's own order for its nine]")
       ->delimiter(',');
   g->add_option("--right", o->right, "The model axis pointing right in the drawing (+x, -x, +y, -y)")
       ->capture_default_str();

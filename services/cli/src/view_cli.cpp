@@ -8,6 +8,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/gait/gait.hpp>
+#include <taugait/sim/robot_model.hpp>
 #include <taugait/sim/sim_config.hpp>
 #include <taugait/view/render.hpp>
 #include <taugait/view/view_node.hpp>
@@ -46,9 +47,11 @@ int render(const RenderCommand& c) {
     const gait::GaitSetup setup = gait::load_gait_setup(evolution::method_from_name(file.method), c.config_dir);
     const sim::TrialResult trial = gait::run_gait_trial(file.genome, setup, true);
     spdlog::info("render: {} walks {:.3f} m, F = {}", c.input, trial.distance, trial.fitness);
-    timeline = view::timeline_of_trial(*trial.signals, c.input);
+    timeline = view::timeline_of_trial(*trial.signals, c.input, setup.sim.model.joint_names());
   } else {
-    timeline = view::load_replay(c.input);  // a run --csv file or an MCAP recording
+    // A run --csv file or an MCAP recording.
+    timeline =
+        view::load_replay(c.input, sim::load_robot_model(config::ConfigSet(c.config_dir).robot_urdf()).joint_names());
   }
   view::render_animation(timeline, o);
   std::cout << c.out << "\n";

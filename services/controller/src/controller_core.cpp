@@ -26,14 +26,15 @@ robot::JointArray ControllerCore::step() {
       genome_id_ = staged_id_;
     }
   }
-  return running_ ? gait::seam_targets(running_->step()) : robot::JointArray{};
+  const std::size_t joints = setup_.sim.model.joint_count();
+  return running_ ? gait::seam_targets(running_->step(), joints) : robot::JointArray(joints);
 }
 
 robot::JointTargets ControllerCore::tick() {
   robot::JointTargets t;
   t.seq = ++seq_;
   const robot::JointArray out = step();
-  if (running_) t.position = actuation_.push(out);
+  t.position = running_ ? actuation_.push(out) : out;
   return t;
 }
 

@@ -85,8 +85,10 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
   std::atomic<bool> deadline_missed{false};
   dds::ReaderOptions ro;
   ro.on_deadline_missed = [&] { deadline_missed = true; };
-  DdsRobot robot(participant, "controller", ro, o.lockstep ? Loop::lockstep : Loop::realtime);
-  ControllerCore core(gait::load_gait_setup(ev::Method::tau_hyperneat, o.config_dir));
+  const gait::GaitSetup setup = gait::load_gait_setup(ev::Method::tau_hyperneat, o.config_dir);
+  DdsRobot robot(participant, "controller", setup.sim.model.joint_names(), ro,
+                 o.lockstep ? Loop::lockstep : Loop::realtime);
+  ControllerCore core(setup);
   if (!o.genome_file.empty()) {
     const auto f = ev::load_genome(o.genome_file);
     core.offer(f.genome, method_of(f));
@@ -119,6 +121,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
   };
   spdlog::info("controller up ({})", o.lockstep ? "lock-step" : "160 Hz real time");
   robot::JointTargets last;
+  last.position = robot::JointArray(robot.joint_count());  // the zero pose until the first tick
   bool holding = false;
   const double rate = core.setup().sim.trial.control_rate;
   robot::PeriodicClock ticker(rate);
@@ -178,7 +181,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
 
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait run", "controller");
   dds::Participant participant(dds_options);
-  DdsRobot robot(participant, "run", {}, o.lockstep ? Loop::lockstep : Loop::realtime);
+  DdsRobot robot(participant, "run", setup.sim.model.joint_names(), {}, o.lockstep ? Loop::lockstep : Loop::realtime);
   // A simulator we started publishes odometry; a robot we did not start may have none (the bridge).
   if (!robot.connect(std::chrono::seconds(20), o.start_simulator ? std::chrono::seconds(20) : std::chrono::seconds(2)))
     throw std::runtime_error("no robot answered on rt/taugait/joint_state within 20 s");
@@ -209,7 +212,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     config::write_file_atomically_or_throw<std::runtime_error>(o.result_file,
                                                                gait::result_json(gait::score_of(r), r.fall_time));
   if (r.signals && csv.is_open()) {
-    sim::write_signals_csv(csv, *r.signals, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
+    sim::write_signals_csv(csv, *r.signals, setup.sim.model.joint_names());
     csv.close();
     if (csv.fail()) throw std::runtime_error("writing the joint signals to '" + o.csv + "' failed");
     spdlog::info("joint signals written to {}", o.csv);

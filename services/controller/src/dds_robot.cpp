@@ -24,12 +24,15 @@ dds::ReaderOptions reader_role(dds::ReaderOptions r, Loop loop) {
 
 }  // namespace
 
-DdsRobot::DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options, Loop loop)
+DdsRobot::DdsRobot(dds::Participant& participant, std::string source, std::vector<std::string> joint_names,
+                   dds::ReaderOptions state_options, Loop loop)
     : commands_(participant, msg::kJointCommandTopic, writer_role(loop)),
       states_(participant, msg::kJointStateTopic, reader_role(std::move(state_options), loop)),
       odometry_(participant, msg::kOdometryTopic, reader_role({}, loop)),
       description_(participant, msg::kRobotDescriptionTopic),
-      source_(std::move(source)) {
+      source_(std::move(source)),
+      joint_names_(std::move(joint_names)),
+      latest_(robot::sized_state(joint_names_.size())) {
   states_.data_condition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
   odometry_.data_condition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
   arrivals_.attach_condition(states_.data_condition());
@@ -40,9 +43,17 @@ void DdsRobot::write(const robot::JointTargets& targets) {
   commands_.write(robot_dds::to_command(targets, source_));
 }
 
+void DdsRobot::expect_robot(std::vector<std::string> joint_names) {
+  if (joint_names == joint_names_) return;
+  joint_names_ = std::move(joint_names);
+  latest_ = robot::sized_state(joint_names_.size());
+  if (description_heard_) robot_mismatch_ = robot_dds::robot_description_problem(*description_heard_, joint_names_);
+}
+
 void DdsRobot::check_description() {
   for (msg::RobotDescription d; description_.take(d);) {
-    robot_mismatch_ = robot_dds::robot_description_problem(d);
+    description_heard_ = d;
+    robot_mismatch_ = robot_dds::robot_description_problem(d, joint_names_);
     if (!robot_mismatch_.empty()) spdlog::error("the robot on the joint topics is not this one: {}", robot_mismatch_);
   }
 }
@@ -79,7 +90,7 @@ bool DdsRobot::poll() {
 }
 
 std::optional<robot::RobotState> DdsRobot::check(const msg::JointState& s) {
-  auto checked = robot_dds::check_joint_state(s);
+  auto checked = robot_dds::check_joint_state(s, joint_names_.size());
   if (checked.state) return checked.state;
   if (refused_states_++ == 0)  // once: a robot of another joint count would flood the log
     spdlog::error("joint_state from '{}' refused: {} (further refusals are counted, not logged)",

@@ -25,6 +25,7 @@ sim::TrialStatus LockstepRobot::start(robot::RobotState& state) {
   // repeated reset is harmless (the same settled world; its extra reply answers seq 0, not 1).
   robot::JointTargets reset;
   reset.seq = 0;
+  reset.position = robot::JointArray(robot_.joint_count());
   for (int attempt = 0; attempt < 20; ++attempt) {
     robot_.write(reset);
     if (const auto s = robot_.wait_for(0, std::chrono::milliseconds(500))) {

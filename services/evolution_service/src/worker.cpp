@@ -80,6 +80,7 @@ sim::TrialResult run_requested_trial(const msg::EvaluationRequest& req, WorkerSe
   setup.sim.trial.duration = req.trial_duration();
   setup.sim.trial.control_rate = req.control_rate();
   if (dds_robot) {
+    dds_robot->expect_robot(setup.sim.model.joint_names());
     controller::ControllerCore core(setup);
     core.offer(gait::from_msg(req.genome()), setup.method);
     return controller::run_lockstep_trial(*dds_robot, core, setup.sim.trial);
@@ -101,7 +102,8 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   dds::Writer<msg::EvaluationResult> results(participant, msg::kEvaluationResultTopic);
   std::optional<controller::DdsRobot> dds_robot;
   if (o.loop_dds) {
-    dds_robot.emplace(participant, id, dds::ReaderOptions{}, controller::Loop::lockstep);
+    dds_robot.emplace(participant, id, sim::load_sim_setup(o.config_dir).model.joint_names(), dds::ReaderOptions{},
+                      controller::Loop::lockstep);
     if (!dds_robot->connect(std::chrono::seconds(30), std::chrono::seconds(30)) || !dds_robot->has_odometry()) {
       spdlog::error("--loop dds: no `taugait sim --clock lockstep` answered within 30 s");
       return 1;

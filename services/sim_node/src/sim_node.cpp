@@ -56,11 +56,14 @@ struct Node {
         commands(participant, msg::kJointCommandTopic, command_role(o.clock)),
         states(participant, msg::kJointStateTopic, strength(o.ownership_strength, o.clock)),
         odometry(participant, msg::kOdometryTopic, strength(o.ownership_strength, o.clock)),
-        description(participant, robot_dds::describe_robot(setup.model.name, o.source)),
+        description(participant, robot_dds::describe_robot(setup.model.name, setup.model.joint_names(), o.source)),
         source(o.source) {
+    held.position = robot::JointArray(setup.model.joint_count());  // the zero pose until a command comes
     if (o.ros_mirror) {
-      mirror = std::make_unique<robot_dds::RosMirror>(
-          participant, robot_dds::RosMirrorOptions{config::ConfigSet(o.config_dir).robot_urdf()});
+      robot_dds::RosMirrorOptions mirror_options;
+      mirror_options.urdf = config::ConfigSet(o.config_dir).robot_urdf();
+      mirror_options.joint_names = setup.model.joint_names();
+      mirror = std::make_unique<robot_dds::RosMirror>(participant, mirror_options);
       owner = std::make_unique<dds::Reader<msg::JointState>>(participant, msg::kJointStateTopic);
     }
   }
@@ -93,7 +96,7 @@ struct Node {
 
   // A valid command becomes the held one; an invalid one is refused and counted.
   void accept(const msg::JointCommand& cmd) {
-    auto checked = robot_dds::check_command(cmd);
+    auto checked = robot_dds::check_command(cmd, setup.model.joint_count());
     if (checked.targets) {
       held = *checked.targets;
     } else if (rejected++ % 100 == 0) {
@@ -114,6 +117,7 @@ struct Node {
                 ? sim::settled_robot(setup)
                 : std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate);
     held = robot::JointTargets{};
+    held.position = robot::JointArray(setup.model.joint_count());
   }
 
   void publish(const robot::RobotState& s) {

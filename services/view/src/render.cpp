@@ -64,7 +64,7 @@ void render_animation(const ReplayTimeline& timeline, const RenderOptions& o) {
   ViewModel model;
   PageData page;
   page.urdf = o.urdf_text;
-  page.config_json = page_config(true, timeline.file, "", 60);
+  page.config_json = page_config(true, timeline.file, "", 60, timeline.joint_names);
   page.replay_json = replay_json(timeline);
   ServerOptions server_options;
   server_options.port = 0;

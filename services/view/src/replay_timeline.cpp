@@ -64,10 +64,11 @@ ReplayTimeline from_signals(const sim::TrialSignals& s, std::string label, bool 
   return t;
 }
 
-ReplayTimeline from_csv(const std::filesystem::path& file) {
-  const sim::SignalsFile f =
-      sim::read_signals_csv(file, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
-  return from_signals(f.signals, file.string(), f.has_command, f.has_base, f.has_orientation);
+ReplayTimeline from_csv(const std::filesystem::path& file, const std::vector<std::string>& joint_names) {
+  const sim::SignalsFile f = sim::read_signals_csv(file, joint_names);
+  ReplayTimeline t = from_signals(f.signals, file.string(), f.has_command, f.has_base, f.has_orientation);
+  t.joint_names = joint_names;
+  return t;
 }
 
 template <class T>
@@ -79,7 +80,7 @@ bool decode(const recording::McapMessage& m, T& out) {
   return type.deserialize(&payload, &out);
 }
 
-ReplayTimeline from_mcap(const std::filesystem::path& file) {
+ReplayTimeline from_mcap(const std::filesystem::path& file, const std::vector<std::string>& joint_names) {
   recording::McapContents contents;
   try {
     contents = recording::read_mcap(file);
@@ -103,6 +104,8 @@ ReplayTimeline from_mcap(const std::filesystem::path& file) {
 
   ReplayTimeline t;
   t.file = file.string();
+  t.joint_names = joint_names;
+  const std::size_t joints = joint_names.size();
   std::optional<msg::Odometry> odom;
   std::optional<robot::JointArray> command;
   std::optional<std::uint64_t> t0;
@@ -115,15 +118,14 @@ ReplayTimeline from_mcap(const std::filesystem::path& file) {
         ++t.undecodable;
     } else if (m->channel_id == command_ch) {
       msg::JointCommand c;
-      if (decode(*m, c) && robot_dds::joint_count_problem("position", c.position().size()).empty()) {
-        command.emplace();
-        std::copy(c.position().begin(), c.position().end(), command->begin());  // as sent, NaN included
+      if (decode(*m, c) && robot_dds::joint_count_problem("position", c.position().size(), joints).empty()) {
+        command.emplace(c.position().begin(), c.position().end());  // as sent, NaN included
       } else
         ++t.undecodable;
     } else if (m->channel_id == state_ch) {
       msg::JointState s;
       std::optional<robot::RobotState> state;
-      if (!decode(*m, s) || !(state = robot_dds::check_joint_state(s).state)) {
+      if (!decode(*m, s) || !(state = robot_dds::check_joint_state(s, joints).state)) {
         ++t.undecodable;  // another robot's joint count counts here too
         continue;
       }
@@ -132,7 +134,7 @@ ReplayTimeline from_mcap(const std::filesystem::path& file) {
       t.position.push_back(state->position);
       if (command_ch) {
         if (!t.command) t.command.emplace();
-        t.command->push_back(command.value_or(robot::JointArray{}));
+        t.command->push_back(command.value_or(robot::JointArray(joints)));
       }
       t.base_position.push_back(odom ? odom->position() : std::array<double, 3>{});
       t.base_orientation.push_back(odom ? odom->orientation() : std::array<double, 4>{0, 0, 0, 1});
@@ -145,8 +147,8 @@ ReplayTimeline from_mcap(const std::filesystem::path& file) {
   return t;
 }
 
-template <std::size_t N>
-nlohmann::json rows(const std::vector<std::array<double, N>>& values) {
+template <class Row>
+nlohmann::json rows(const std::vector<Row>& values) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& row : values) {
     nlohmann::json r = nlohmann::json::array();
@@ -158,18 +160,21 @@ nlohmann::json rows(const std::vector<std::array<double, N>>& values) {
 
 }  // namespace
 
-ReplayTimeline load_replay(const std::filesystem::path& file) {
+ReplayTimeline load_replay(const std::filesystem::path& file, const std::vector<std::string>& joint_names) {
   if (const std::string problem = config::regular_file_problem(file, "the replay"); !problem.empty())
     throw std::invalid_argument("cannot replay: " + problem);
-  if (is_mcap(file)) return from_mcap(file);
+  if (is_mcap(file)) return from_mcap(file, joint_names);
   if (named_mcap(file))
     throw std::invalid_argument(file.string() +
                                 " is not an MCAP recording (no MCAP magic at its start: damaged or not MCAP)");
-  return from_csv(file);
+  return from_csv(file, joint_names);
 }
 
-ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label) {
-  return from_signals(signals, label, true, true, true);
+ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label,
+                                 const std::vector<std::string>& joint_names) {
+  ReplayTimeline t = from_signals(signals, label, true, true, true);
+  t.joint_names = joint_names;
+  return t;
 }
 
 std::string replay_json(const ReplayTimeline& t) {

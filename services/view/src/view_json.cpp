@@ -74,9 +74,10 @@ json to_json(const msg::Champion& c) {
           {"distance", number(c.distance())}};
 }
 
-std::string page_config(bool replay, const std::string& replay_file, const std::string& urdf_file, double max_rate_hz) {
+std::string page_config(bool replay, const std::string& replay_file, const std::string& urdf_file, double max_rate_hz,
+                        const std::vector<std::string>& joint_names) {
   json names = json::array();
-  for (const char* n : robot::kJointNames) names.push_back(n);
+  for (const auto& n : joint_names) names.push_back(n);
   return dump_strict({{"mode", replay ? "replay" : "live"},
                       {"replay_file", replay_file},
                       {"urdf_file", urdf_file},

@@ -19,6 +19,7 @@
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/msg/topics.hpp>
 #include <taugait/robot_dds/conversions.hpp>
+#include <taugait/sim/robot_model.hpp>
 #include <taugait/view/replay_timeline.hpp>
 #include <taugait/view/view_json.hpp>
 #include <taugait/view/view_model.hpp>
@@ -66,7 +67,8 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
   const std::string urdf_path = o.urdf.empty() ? config::ConfigSet().robot_urdf().string() : o.urdf;
   PageData page;
   page.urdf = read_urdf(urdf_path);
-  page.config_json = page_config(!o.replay.empty(), o.replay, urdf_path, o.max_rate_hz);
+  const std::vector<std::string> joint_names = sim::load_robot_model(urdf_path).joint_names();
+  page.config_json = page_config(!o.replay.empty(), o.replay, urdf_path, o.max_rate_hz, joint_names);
   ServerOptions server_options;
   server_options.bind = o.bind;
   server_options.port = o.port;
@@ -80,7 +82,7 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
   ViewModel model;
 
   if (!o.replay.empty()) {
-    const ReplayTimeline timeline = load_replay(o.replay);
+    const ReplayTimeline timeline = load_replay(o.replay, joint_names);
     if (timeline.undecodable > 0)
       spdlog::warn("view: {} recorded messages of {} did not decode and are left out", timeline.undecodable, o.replay);
     page.replay_json = replay_json(timeline);
@@ -102,8 +104,8 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
   // A joint message of another robot's joint count is not shown (the page draws this robot); the
   // first one is logged.
   std::uint64_t refused = 0;
-  auto fits = [&refused](const auto& s, const char* topic) {
-    const std::string problem = robot_dds::joint_count_problem("position", s.position().size());
+  auto fits = [&refused, joints = joint_names.size()](const auto& s, const char* topic) {
+    const std::string problem = robot_dds::joint_count_problem("position", s.position().size(), joints);
     if (problem.empty()) return true;
     if (refused++ == 0) spdlog::error("view: {} from '{}' not shown: {}", topic, s.source().to_string(), problem);
     return false;

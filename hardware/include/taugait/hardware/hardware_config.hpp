@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <taugait/robot/robot.hpp>
 #include <taugait/robot/servo_model.hpp>
@@ -24,10 +25,12 @@ struct HardwareConfig {
     double offset = 0;
     int direction = 1;
     const robot::ServoModel* model = robot::kServoModels[0];  // AX-12A; every joint of a bus speaks one protocol
+    std::string name;                                         // "" = joint_name's default
     bool operator==(const Joint&) const = default;
   };
-  static constexpr std::array<Joint, robot::kJointCount> numbered_joints() {
-    std::array<Joint, robot::kJointCount> j{};
+  // `n` joints, servo id = joint index.
+  static std::vector<Joint> numbered_joints(std::size_t n = robot::kQuadratotJoints) {
+    std::vector<Joint> j(n);
     for (std::size_t i = 0; i < j.size(); ++i) j[i].id = static_cast<std::uint8_t>(i);
     return j;
   }
@@ -39,9 +42,9 @@ struct HardwareConfig {
   double cycle_rate = 40;
   double command_timeout = 0.5, limp_after = 0;
   int torque_limit = 1023, compliance_margin = 1, compliance_slope = 32;
-  std::array<Joint, robot::kJointCount> joints = numbered_joints();  // servo id = joint index
+  std::vector<Joint> joints = numbered_joints();  // in the robot's joint order, 1..robot::kMaxJoints
   double leg_limit = 1.0471975511965976, midline_limit = 0.4014257279586958;
-  robot::JointArray crouch{};
+  robot::JointArray crouch = robot::JointArray(robot::kQuadratotJoints);
   double crouch_time = 1.0;
   // Start-up: how long to keep asking for positions, and the speed cap of the first moves.
   double startup_timeout = 1.0;
@@ -53,7 +56,17 @@ struct HardwareConfig {
   int overload_alarm_count = 3;                                        // overloads within the window
   double overload_alarm_window = 10;                                   // s
 
-  double limit(std::size_t joint) const { return joint == 8 ? midline_limit : leg_limit; }
+  std::size_t joint_count() const { return joints.size(); }
+  // midline_limit is the Quadratot's midline joint's (joint 8 of nine); every other joint has leg_limit.
+  double limit(std::size_t joint) const {
+    return joints.size() == robot::kQuadratotJoints && joint == 8 ? midline_limit : leg_limit;
+  }
+  // The joint's name: its `name`, else the Quadratot's for a nine-joint bus, else "joint N".
+  std::string joint_name(std::size_t joint) const {
+    if (!joints[joint].name.empty()) return joints[joint].name;
+    if (joints.size() == robot::kQuadratotJoints) return robot::kQuadratotJointNames[joint];
+    return "joint " + std::to_string(joint);
+  }
   robot::DxlProtocol protocol() const { return joints[0].model->protocol; }
   bool operator==(const HardwareConfig&) const = default;
 };

@@ -104,15 +104,16 @@ class ServoRobot : public robot::Robot {
   HardwareConfig c_;
   Now now_;
   robot::RobotState last_;
-  std::array<ServoPhase, robot::kJointCount> phase_{};
-  std::array<int, robot::kJointCount> present_units_{};
-  std::array<ServoProbe, robot::kJointCount> eeprom_{};  // as probe() last read it
-  std::array<bool, robot::kJointCount> clamped_{};
-  std::array<Clock::time_point, robot::kJointCount> ramp_until_{}, last_answer_{}, last_recovery_{};
-  std::array<std::deque<Clock::time_point>, robot::kJointCount> overloads_;
+  // Per joint, sized by the config.
+  std::vector<ServoPhase> phase_;
+  std::vector<int> present_units_;
+  std::vector<ServoProbe> eeprom_;  // as probe() last read it
+  std::vector<bool> clamped_;
+  std::vector<Clock::time_point> ramp_until_, last_answer_, last_recovery_;
+  std::vector<std::deque<Clock::time_point>> overloads_;
   std::vector<ServoAlarm> alarms_;
   std::vector<std::string> events_;
-  std::size_t reads_per_cycle_ = robot::kJointCount, next_read_ = 0;
+  std::size_t reads_per_cycle_ = 0, next_read_ = 0;
   std::size_t eeprom_bytes_ = 0, recoveries_ = 0;
 };
 

@@ -33,8 +33,8 @@ class XServoBus : public ServoBusOver<Protocol2Bus> {
 
  private:
   const robot::ServoModel& model_of(std::uint8_t id) const;
-  std::array<const robot::ServoModel*, robot::kJointCount> models_{};
-  std::array<std::uint8_t, robot::kJointCount> ids_{};
+  std::vector<const robot::ServoModel*> models_;  // per joint
+  std::vector<std::uint8_t> ids_;
 };
 
 }  // namespace taugait::hardware

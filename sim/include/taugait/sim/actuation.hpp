@@ -17,12 +17,12 @@ class Actuation {
  public:
   explicit Actuation(const TrialParams& p)
       : average_(p.command_averaging),
-        in_flight_(static_cast<std::size_t>(p.command_latency_ticks < 0 ? 0 : p.command_latency_ticks),
-                   robot::JointArray{}) {}
+        latency_(static_cast<std::size_t>(p.command_latency_ticks < 0 ? 0 : p.command_latency_ticks)) {}
   // One controller tick in; the command the motors get this tick out.
   robot::JointArray push(const robot::JointArray& tick) {
     robot::JointArray now = average_.push(tick);
-    if (in_flight_.empty()) return now;
+    if (latency_ == 0) return now;
+    if (in_flight_.empty()) in_flight_.assign(latency_, robot::JointArray(tick.size()));  // the zero pose
     in_flight_.push_back(now);
     now = in_flight_.front();
     in_flight_.pop_front();
@@ -31,6 +31,7 @@ class Actuation {
 
  private:
   CommandAverager average_;
+  std::size_t latency_;
   std::deque<robot::JointArray> in_flight_;
 };
 

@@ -13,10 +13,11 @@ class CommandAverager {
   // One controller tick in; the command in force for this tick out.
   const robot::JointArray& push(const robot::JointArray& tick) {
     if (n_ == 1) return held_ = tick;
+    if (held_.size() != tick.size()) sum_ = held_ = robot::JointArray(tick.size());  // the zero pose
     for (std::size_t j = 0; j < tick.size(); ++j) sum_[j] += tick[j];
     if (++count_ == n_) {
       for (std::size_t j = 0; j < tick.size(); ++j) held_[j] = sum_[j] / n_;
-      sum_ = {};
+      sum_.fill(0);
       count_ = 0;
     }
     return held_;

@@ -30,6 +30,11 @@ struct KinematicTree {
   int find_joint(const std::string& name) const;
 };
 
+// The servo order a robot's joints take when nobody names it: the Quadratot's own order when the
+// movable joints are its nine, else the movable joints in the tree's depth-first order (urdfdom
+// lists a link's joints by name), so a hexapod's legs come out leg by leg, each from the body out.
+std::vector<std::string> servo_joint_order(const KinematicTree& tree);
+
 // Throws ModelError (sim/robot_model.hpp) on XML that urdfdom cannot parse.
 KinematicTree parse_kinematic_tree(const std::string& urdf_xml, const std::string& origin = "(string)");
 KinematicTree load_kinematic_tree(const std::filesystem::path& urdf);

@@ -45,7 +45,9 @@ struct JointSpec {
 struct RobotModel {
   std::string name;
   std::vector<LinkSpec> links;
-  std::array<JointSpec, robot::kJointCount> joints;  // servo-ID order
+  std::vector<JointSpec> joints;  // the servo joints, in servo order (1..robot::kMaxJoints)
+  std::size_t joint_count() const { return joints.size(); }
+  std::vector<std::string> joint_names() const;
   double total_mass() const;
   // Lowest point of any collision shape at the zero pose, in the model frame (z).
   double lowest_point() const;
@@ -53,9 +55,14 @@ struct RobotModel {
 
 // Parses and checks the URDF: every servo joint present and revolute with limits, positive
 // masses, a tree with one root, no joint types besides revolute (fixed joints are not merged).
+// `servo_joints` names the servo joints in servo order; empty means servo_joint_order's.
 // Throws ModelError naming the problem.
-RobotModel load_robot_model(const std::filesystem::path& urdf);
-RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& origin = "(string)");
+RobotModel load_robot_model(const std::filesystem::path& urdf, const std::vector<std::string>& servo_joints = {});
+RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& origin = "(string)",
+                             const std::vector<std::string>& servo_joints = {});
+
+// The servo order a URDF implies when nobody names it (sim/kinematic_tree.hpp).
+std::vector<std::string> servo_joint_order(const std::string& urdf_xml, const std::string& origin = "(string)");
 
 struct ModelError : BadInput {
   using BadInput::BadInput;

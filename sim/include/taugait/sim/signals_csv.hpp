@@ -13,7 +13,7 @@
 
 namespace taugait::sim {
 
-// `joint_names`: kJointCount names, in servo order.
+// `joint_names`: the robot's joint names, in servo order.
 void write_signals_csv(std::ostream& out, const TrialSignals& signals, const std::vector<std::string>& joint_names);
 
 // Reads what write_signals_csv wrote. time and position_<joint> for every joint are required;

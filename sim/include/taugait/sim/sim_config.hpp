@@ -143,7 +143,7 @@ void visit_fields(Visitor& v, P& p) {
   v.number("frequency_hysteresis", p.frequency_hysteresis, 0, 1);
   v.choice("frequency_signal", p.frequency_signal, signals);
   v.choice("frequency_rule", p.frequency_rule, rules);
-  v.index_lists("legs", p.legs, 8);  // joint indices 0..8
+  v.index_lists("legs", p.legs, 31);  // joint indices 0..31 (robot::kMaxJoints); load_sim_setup checks the robot's
   v.number("target_distance", p.target_distance, 1e-6, 1e6);
   v.number("distance_sigma", p.distance_sigma, 1e-6, 1e6);
   v.number("target_frequency", p.target_frequency, 0, 1e3);

@@ -17,14 +17,17 @@ namespace taugait::experiment {
 struct JointSignals {
   std::vector<double> time;
   std::vector<robot::JointArray> command, position;
+  std::vector<std::string> joint_names;  // servo order
 };
-// BadInput naming the file and line for a file that is not such a table.
-JointSignals read_signals_csv(const std::string& path);
+// The columns of the joints `joint_names`; BadInput naming the file and line for a file that is not
+// such a table.
+JointSignals read_signals_csv(const std::string& path, const std::vector<std::string>& joint_names);
 
 struct TransferComparison {
   std::size_t ticks = 0;                   // compared (from `from_time`, tick by tick)
   double position_rms = 0;                 // rad: sim measured vs servo measured, all joints
   robot::JointArray position_rms_joint{};  // rad, per joint
+  std::vector<std::string> joint_names;    // of position_rms_joint
   double command_rms = 0;                  // rad: sim command vs servo-side command
   double sim_tracking_rms = 0;             // rad: command - measured, in simulation
   double servo_tracking_rms = 0;           // rad: command - measured, on the servos

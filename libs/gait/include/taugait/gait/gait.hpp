@@ -27,9 +27,9 @@ GaitSetup load_gait_setup(evolution::Method method, const std::string& config_di
 // The URDF's joint limits, in the robot's joint order.
 std::vector<JointRange> joint_ranges(const sim::RobotModel& model);
 
-// A controller's targets as the robot seam's array; BadInput when their count is not the seam's
-// ("the substrate drives 18 joints; the robot has 9").
-robot::JointArray seam_targets(const std::vector<double>& targets);
+// A controller's targets as the robot seam's values; BadInput when their count is not the robot's
+// `joints` ("the substrate drives 18 joints; the robot has 9").
+robot::JointArray seam_targets(const std::vector<double>& targets, std::size_t joints);
 
 // The substrate controller a genome decodes into (BadInput for a malformed genome).
 GaitController make_controller(const evolution::Genome& genome, const GaitSetup& setup);

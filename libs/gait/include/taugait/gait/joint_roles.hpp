@@ -19,8 +19,7 @@ int joint_of_role(const std::string& role, std::size_t joints);
 // BadInput naming `origin`, the cell and the role otherwise.
 void check_joint_roles(const evolution::SubstrateLayout& layout, std::size_t joints, const std::string& origin);
 
-// A substrate file, read and checked for a robot of `joints` joints.
-evolution::SubstrateLayout load_gait_substrate(const std::filesystem::path& file,
-                                               std::size_t joints = robot::kJointCount);
+// A substrate file, read and checked for a robot of `joints` joints (0: as many as it has outputs).
+evolution::SubstrateLayout load_gait_substrate(const std::filesystem::path& file, std::size_t joints = 0);
 
 }  // namespace taugait::gait

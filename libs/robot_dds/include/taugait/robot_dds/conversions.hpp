@@ -15,20 +15,21 @@
 
 namespace taugait::robot_dds {
 
-// The targets in `cmd`, or the reason they are unusable ("position[3] is NaN", "position has 18
-// values; the robot has 9 joints"). speed may be empty when has_speed is false.
+// The targets in `cmd` for a robot of `joints` joints, or the reason they are unusable
+// ("position[3] is NaN", "position has 18 values; the robot has 9 joints"). speed may be empty
+// when has_speed is false.
 struct CheckedCommand {
   std::optional<robot::JointTargets> targets;
   std::string problem;
 };
-CheckedCommand check_command(const msg::JointCommand& cmd);
+CheckedCommand check_command(const msg::JointCommand& cmd, std::size_t joints);
 
 // The state in `s`, or why it cannot be read ("velocity has 18 values; the robot has 9 joints").
 struct CheckedState {
   std::optional<robot::RobotState> state;
   std::string problem;
 };
-CheckedState check_joint_state(const msg::JointState& s);
+CheckedState check_joint_state(const msg::JointState& s, std::size_t joints);
 
 msg::JointCommand to_command(const robot::JointTargets& targets, const std::string& source);
 msg::JointState to_joint_state(const robot::RobotState& state, std::uint64_t seq, std::uint32_t rejected_commands,
@@ -36,7 +37,7 @@ msg::JointState to_joint_state(const robot::RobotState& state, std::uint64_t seq
 msg::Odometry to_odometry(const robot::RobotState& state, std::uint64_t seq, const std::string& source);
 
 // "position has 18 values; the robot has 9 joints", or "" when `size` equals `joints`.
-std::string joint_count_problem(std::string_view field, std::size_t size, std::size_t joints = robot::kJointCount);
+std::string joint_count_problem(std::string_view field, std::size_t size, std::size_t joints);
 
 // Wall-clock stamp (CLOCK_REALTIME) for the messages' stamp fields.
 void stamp_now(std::int32_t& sec, std::uint32_t& nanosec);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <taugait/msg/joint.h>
 
@@ -16,13 +17,13 @@ class Participant;
 
 namespace taugait::robot_dds {
 
-// This build's robot: `robot` (its URDF's name) with the robot seam's joint names.
-msg::RobotDescription describe_robot(const std::string& robot, const std::string& source);
+// `robot` (its URDF's name) with its joint names in servo order.
+msg::RobotDescription describe_robot(const std::string& robot, const std::vector<std::string>& joint_names,
+                                     const std::string& source);
 
-// "" when `d` names this build's joints in this order, else what differs ("'hexapod' from
-// 'sim' has 18 joints; this robot has 9", "joint 8 is 'tail' in 'quadratot' from 'sim'; here
-// it is 'midline'").
-std::string robot_description_problem(const msg::RobotDescription& d);
+// "" when `d` names `joint_names` in this order, else what differs ("'hexapod' from 'sim' has 18
+// joints; this robot has 9", "joint 8 is 'tail' in 'quadratot' from 'sim'; here it is 'midline'").
+std::string robot_description_problem(const msg::RobotDescription& d, const std::vector<std::string>& joint_names);
 
 // The name attribute of the URDF at `path` (urdfdom). std::invalid_argument naming the file when
 // it is unreadable or not a URDF.

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <taugait/msg/ros_mirror.h>
 #include <taugait/robot/robot.hpp>
@@ -23,7 +24,8 @@ class Participant;
 namespace taugait::robot_dds {
 
 // name = the URDF joint names in servo order; position, velocity, effort (= load) per joint.
-sensor_msgs::msg::JointStateMessage to_ros_joint_state(const robot::RobotState& state, std::int32_t sec,
+sensor_msgs::msg::JointStateMessage to_ros_joint_state(const robot::RobotState& state,
+                                                       const std::vector<std::string>& joint_names, std::int32_t sec,
                                                        std::uint32_t nanosec);
 
 // One transform odom_frame -> base_frame from the base pose; nullopt when the state has none
@@ -37,8 +39,9 @@ std::optional<tf2_msgs::msg::TFMessage> to_ros_tf(const robot::RobotState& state
 std::string urdf_root_link(const std::string& urdf_xml, const std::string& origin);
 
 struct RosMirrorOptions {
-  std::filesystem::path urdf;       // published on rt/robot_description; its root link is tf's child
-  std::string odom_frame = "odom";  // tf's parent frame
+  std::filesystem::path urdf;            // published on rt/robot_description; its root link is tf's child
+  std::string odom_frame = "odom";       // tf's parent frame
+  std::vector<std::string> joint_names;  // joint_states' names, in servo order
 };
 
 class RosMirror {

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
@@ -26,8 +27,13 @@ enum class Loop {
 
 class DdsRobot : public robot::Robot {
  public:
-  DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options = {},
-           Loop loop = Loop::realtime);
+  // `joint_names`: the robot this controller drives, in servo order; states of another joint count
+  // are refused, and a robot description naming other joints is reported.
+  DdsRobot(dds::Participant& participant, std::string source, std::vector<std::string> joint_names,
+           dds::ReaderOptions state_options = {}, Loop loop = Loop::realtime);
+  // Another robot from now on (a worker's next trial may run another set-up).
+  void expect_robot(std::vector<std::string> joint_names);
+  std::size_t joint_count() const { return joint_names_.size(); }
   void write(const robot::JointTargets& targets) override;
   // The newest state heard (default-constructed before any).
   robot::RobotState read() override;
@@ -57,6 +63,8 @@ class DdsRobot : public robot::Robot {
   dds::Reader<msg::Odometry> odometry_;
   dds::Reader<msg::RobotDescription> description_;  // latched: checked as it arrives
   std::string source_;
+  std::vector<std::string> joint_names_;
+  std::optional<msg::RobotDescription> description_heard_;
   robot::RobotState latest_;
   std::string owner_;
   bool has_odometry_ = true;

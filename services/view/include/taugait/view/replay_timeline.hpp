@@ -16,6 +16,7 @@ namespace taugait::view {
 
 struct ReplayTimeline {
   std::string file;                                       // as given
+  std::vector<std::string> joint_names;                   // servo order
   std::vector<double> time;                               // s since the first row, non-decreasing
   std::vector<robot::JointArray> position;                // measured, rad, servo order
   std::optional<std::vector<robot::JointArray>> command;  // commanded, when the file has it
@@ -31,10 +32,12 @@ struct ReplayTimeline {
 // message (time = its reception time), posed by the newest odometry and command received up to
 // it. Throws std::invalid_argument naming the file and what is wrong (no rows, no joint states,
 // a bad cell, a broken recording).
-ReplayTimeline load_replay(const std::filesystem::path& file);
+// `joint_names`: the robot's, in servo order (a joint state of another count is undecodable).
+ReplayTimeline load_replay(const std::filesystem::path& file, const std::vector<std::string>& joint_names);
 
 // A trial recorded in this process (sim::TrialResult::signals), named `label`.
-ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label);
+ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label,
+                                 const std::vector<std::string>& joint_names);
 
 // The page's /api/replay document (strict JSON: a non-finite number is null).
 std::string replay_json(const ReplayTimeline& timeline);

@@ -20,7 +20,8 @@ nlohmann::json to_json(const msg::RunProgress& p);
 nlohmann::json to_json(const msg::Champion& c);
 
 // The page's /api/config: "live" or "replay", the files it shows, the joint names in servo order.
-std::string page_config(bool replay, const std::string& replay_file, const std::string& urdf_file, double max_rate_hz);
+std::string page_config(bool replay, const std::string& replay_file, const std::string& urdf_file, double max_rate_hz,
+                        const std::vector<std::string>& joint_names);
 
 // One line (no newline inside), non-finite numbers as null.
 std::string dump_strict(const nlohmann::json& value);
