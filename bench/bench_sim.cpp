@@ -58,7 +58,50 @@ void Trial(benchmark::State& state, bool walking) {
   state.counters["realtime_x"] = benchmark::Counter(s.trial.duration, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+const sim::SimSetup& hexapod() {
+  static const sim::SimSetup s = [] {
+    sim::SimSetup h = base();
+    h.model = sim::load_robot_model(std::string(TAUGAIT_SOURCE_DIR) + "/configs/robot/hexapod.urdf");
+    h.trial.legs = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}, {12, 13, 14}, {15, 16, 17}};
+    return h;
+  }();
+  return s;
+}
+
+// Every joint on a 1.32 Hz sine of 0.4 rad, each a quarter period behind the one before: a gait of
+// any joint count.
+sim::Controller ripple(std::size_t joints) {
+  auto tick = std::make_shared<long>(0);
+  return [tick, joints](const robot::RobotState&) {
+    robot::JointArray q(joints);
+    const double t = static_cast<double>((*tick)++) / 160.0, w = 2 * std::numbers::pi * 1.32;
+    for (std::size_t j = 0; j < joints; ++j)
+      q[j] = 0.4 * std::sin(w * t + static_cast<double>(j) * std::numbers::pi / 2);
+    return q;
+  };
+}
+
+// Trial cost against the robot's joint count at the default physics: the Quadratot (9 joints, 10
+// links) and the hexapod (18 joints, 19 links), each for the whole 6 s (a fall does not end the
+// trial, so both step alike). Counters as Trial's.
+void TrialByJointCount(benchmark::State& state, bool eighteen) {
+  sim::SimSetup s = eighteen ? hexapod() : base();
+  s.trial.fall_policy = sim::FallPolicy::ignore;
+  sim::TrialResult r;
+  for (auto _ : state) r = sim::run_trial(s, ripple(s.model.joint_count()));
+  const auto steps = static_cast<double>(r.solver_rows.steps);
+  state.counters["joints"] = static_cast<double>(s.model.joint_count());
+  state.counters["us_per_step"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["rows_per_step"] =
+      static_cast<double>(r.solver_rows.total()) / static_cast<double>(r.solver_rows.steps);
+  state.counters["distance_m"] = r.distance;
+}
+
 }  // namespace
+
+BENCHMARK_CAPTURE(TrialByJointCount, quadratot_9, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TrialByJointCount, hexapod_18, true)->Unit(benchmark::kMillisecond);
 
 // Args: substeps per 160 Hz tick, solver iterations. Default: 3, 10.
 BENCHMARK_CAPTURE(Trial, walking, true)

@@ -236,8 +236,8 @@ void add_colliders(RobotWorld& impl, btMultiBody* mb, const RobotModel& model, c
                    const PhysicsParams& physics, const Eigen::Isometry3d& lift) {
   const std::size_t n = model.links.size();
   auto& w = impl.world;
-  std::vector<bool> has_child(n, false);
-  for (std::size_t i = 1; i < n; ++i) has_child[model.links[i].parent] = true;
+  std::vector<int> children(n, 0);
+  for (std::size_t i = 1; i < n; ++i) ++children[static_cast<std::size_t>(model.links[i].parent)];
   for (std::size_t i = 0; i < n; ++i) {
     const LinkSpec& l = model.links[i];
     if (l.shapes.empty()) continue;
@@ -264,7 +264,7 @@ void add_colliders(RobotWorld& impl, btMultiBody* mb, const RobotModel& model, c
     auto col = std::make_unique<btMultiBodyLinkCollider>(mb, static_cast<int>(i) - 1);
     col->setCollisionShape(link_shape);
     col->setWorldTransform(bt(lift * pr[i].frame));
-    const bool foot = !has_child[i];
+    const bool foot = children[i] == 0;
     col->setFriction(foot ? physics.foot_friction : physics.link_friction);
     col->setRestitution(physics.restitution);
     w.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
@@ -273,7 +273,9 @@ void add_colliders(RobotWorld& impl, btMultiBody* mb, const RobotModel& model, c
     } else {
       mb->getLink(static_cast<int>(i) - 1).m_collider = col.get();
     }
-    if (l.joint < 0 || l.joint == 8) impl.torso.push_back(col.get());  // root and midline child
+    // The torso: the root and every body segment that carries legs (two or more joints below it),
+    // such as the Quadratot's half beyond its midline joint; a leg's links carry one joint or none.
+    if (l.joint < 0 || children[i] >= 2) impl.torso.push_back(col.get());
     if (foot) impl.feet.push_back(col.get());
     impl.colliders.push_back(std::move(col));
   }

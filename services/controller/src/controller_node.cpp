@@ -1,6 +1,7 @@
 #include <taugait/controller/controller_node.hpp>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -62,10 +63,8 @@ std::vector<std::string> simulator_arguments(const dds::DdsOptions& dds_in, cons
 // doubles).
 void print_result(const sim::TrialResult& r) {
   std::cout << fmt::format(
-      "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f} {:.2f} {:.2f} {:.2f} "
-      "{:.2f}] Hz{}\n",
-      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.leg_frequency[0], r.leg_frequency[1],
-      r.leg_frequency[2], r.leg_frequency[3], r.leg_frequency[4], r.fell ? ", fell" : "");
+      "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f}] Hz{}\n", r.fitness,
+      r.fitness_distance, r.fitness_frequency, r.distance, fmt::join(r.leg_frequency, " "), r.fell ? ", fell" : "");
   std::cout << fmt::format(
       "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
       "{}}}\n",

@@ -37,7 +37,8 @@ class BulletRobot : public robot::Robot {
 
   double time() const { return time_; }
   double control_period() const { return period_; }
-  // True when either torso half touches the ground now.
+  // True when the torso (the root link, and any body segment that carries two or more joints, such
+  // as the Quadratot's other half) touches the ground now.
   bool torso_on_ground() const;
   // Deepest penetration of a foot into the ground seen so far (m, >= 0).
   double max_foot_penetration() const { return max_penetration_; }
