@@ -181,8 +181,7 @@ std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup) {
   // continue from the restored state so that the first call is no different.
   BulletRobot settler(setup.model, setup.servo, setup.physics, p.control_rate);
   const auto settle_ticks = static_cast<long>(std::lround(p.settle_time * p.control_rate));
-  robot::JointTargets zero_pose;
-  zero_pose.position = robot::JointArray(setup.model.joint_count());
+  const robot::JointTargets zero_pose = robot::zero_targets(setup.model.joint_count());
   for (long t = 0; t < settle_ticks; ++t) settler.write(zero_pose);
   const BulletRobot::Snapshot settled = settler.save();
   robot->restore(settled);

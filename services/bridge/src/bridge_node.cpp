@@ -254,8 +254,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   dds::Writer<msg::JointState> states(participant, msg::kJointStateTopic, wo);
   const std::filesystem::path urdf = bridge_urdf(o);
   std::unique_ptr<robot_dds::RosMirror> mirror;
-  std::vector<std::string> joint_names;
-  for (std::size_t j = 0; j < config.joint_count(); ++j) joint_names.push_back(config.joint_name(j));
+  const std::vector<std::string> joint_names = config.joint_names();
   if (o.ros_mirror) {
     robot_dds::RosMirrorOptions mirror_options;
     mirror_options.urdf = urdf;

@@ -81,9 +81,12 @@ bool animate_best_champions(const fs::path& dir, const ex::StudyAnalysis& a) {
   fs::create_directories(dir / "figures" / "animations");
   view::RenderOptions o;
   o.width = 480, o.height = 270, o.fps = 15;
+  std::vector<std::string> joint_names;
   try {
-    o.urdf_text = view::read_urdf(config::ConfigSet(a.plan.config_dir).robot_urdf().string());
-  } catch (const std::invalid_argument& e) {
+    const std::string urdf = config::ConfigSet(a.plan.config_dir).robot_urdf().string();
+    o.urdf_text = view::read_urdf(urdf);
+    joint_names = sim::servo_joint_order(o.urdf_text, urdf);
+  } catch (const std::exception& e) {  // an unreadable URDF, or one urdfdom cannot parse
     spdlog::error("cannot animate the champions: {}", e.what());
     return false;
   }
@@ -94,8 +97,7 @@ bool animate_best_champions(const fs::path& dir, const ex::StudyAnalysis& a) {
     o.out = dir / ex::champion_animation(method);
     try {
       view::ReplayTimeline t =
-          view::load_replay(dir / "analysis" / "signals" / (best.shown->run.id() + ".csv"),
-                            sim::load_robot_model(config::ConfigSet(a.plan.config_dir).robot_urdf()).joint_names());
+          view::load_replay(dir / "analysis" / "signals" / (best.shown->run.id() + ".csv"), joint_names);
       t.file = best.shown->run.id();  // the page's title, not a machine's path
       view::render_animation(t, o);
       std::cerr << "animated " << method << "'s best champion: " << o.out.string() << "\n";

@@ -106,13 +106,7 @@ class ProcessTransferRig : public ex::TransferRig {
     fs::remove(result);
     Child c(args, log.string());
     if (c.wait() != 0) throw std::runtime_error("the replay of " + genome.string() + " failed:\n" + read_all(log));
-    return {run_result(result, log), ex::read_signals_csv(csv.string(), joint_names())};
-  }
-
-  std::vector<std::string> joint_names() const {
-    std::vector<std::string> names;
-    for (std::size_t j = 0; j < hw_.joint_count(); ++j) names.push_back(hw_.joint_name(j));
-    return names;
+    return {run_result(result, log), ex::read_signals_csv(csv.string(), hw_.joint_names())};
   }
 
   std::vector<std::string> common_;

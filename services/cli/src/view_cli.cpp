@@ -38,7 +38,8 @@ int render(const RenderCommand& c) {
     throw std::invalid_argument("--size '" + c.size + "' is not WIDTHxHEIGHT (e.g. 640x360)");
   if (o.width > 4096 || o.height > 4096)
     throw std::invalid_argument("--size '" + c.size + "' is larger than 4096x4096, more than a gait video needs");
-  o.urdf_text = view::read_urdf(config::ConfigSet(c.config_dir).robot_urdf().string());
+  const std::string urdf = config::ConfigSet(c.config_dir).robot_urdf().string();
+  o.urdf_text = view::read_urdf(urdf);
   view::ReplayTimeline timeline;
   if (is_genome_file(c.input)) {
     // A genome: its trial, in this process (the same lock-step trial as evolution scores).
@@ -50,8 +51,7 @@ int render(const RenderCommand& c) {
     timeline = view::timeline_of_trial(*trial.signals, c.input, setup.sim.model.joint_names());
   } else {
     // A run --csv file or an MCAP recording.
-    timeline =
-        view::load_replay(c.input, sim::load_robot_model(config::ConfigSet(c.config_dir).robot_urdf()).joint_names());
+    timeline = view::load_replay(c.input, sim::servo_joint_order(o.urdf_text, urdf));
   }
   view::render_animation(timeline, o);
   std::cout << c.out << "\n";

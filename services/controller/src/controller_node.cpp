@@ -119,8 +119,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
     }
   };
   spdlog::info("controller up ({})", o.lockstep ? "lock-step" : "160 Hz real time");
-  robot::JointTargets last;
-  last.position = robot::JointArray(robot.joint_count());  // the zero pose until the first tick
+  robot::JointTargets last = robot::zero_targets(robot.joint_count());  // until the first tick
   bool holding = false;
   const double rate = core.setup().sim.trial.control_rate;
   robot::PeriodicClock ticker(rate);

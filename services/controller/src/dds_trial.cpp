@@ -23,9 +23,7 @@ sim::TrialStatus LockstepRobot::start(robot::RobotState& state) {
   // The reset is sent again until answered: our reader may have matched the simulator's writer
   // before that writer matched our reader, and a reply written in between never reaches us. A
   // repeated reset is harmless (the same settled world; its extra reply answers seq 0, not 1).
-  robot::JointTargets reset;
-  reset.seq = 0;
-  reset.position = robot::JointArray(robot_.joint_count());
+  const robot::JointTargets reset = robot::zero_targets(robot_.joint_count(), 0);
   for (int attempt = 0; attempt < 20; ++attempt) {
     robot_.write(reset);
     if (const auto s = robot_.wait_for(0, std::chrono::milliseconds(500))) {

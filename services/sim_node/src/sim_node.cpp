@@ -58,7 +58,7 @@ struct Node {
         odometry(participant, msg::kOdometryTopic, strength(o.ownership_strength, o.clock)),
         description(participant, robot_dds::describe_robot(setup.model.name, setup.model.joint_names(), o.source)),
         source(o.source) {
-    held.position = robot::JointArray(setup.model.joint_count());  // the zero pose until a command comes
+    held = robot::zero_targets(setup.model.joint_count());  // the zero pose until a command comes
     if (o.ros_mirror) {
       robot_dds::RosMirrorOptions mirror_options;
       mirror_options.urdf = config::ConfigSet(o.config_dir).robot_urdf();
@@ -116,8 +116,7 @@ struct Node {
     robot = settle
                 ? sim::settled_robot(setup)
                 : std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate);
-    held = robot::JointTargets{};
-    held.position = robot::JointArray(setup.model.joint_count());
+    held = robot::zero_targets(setup.model.joint_count());
   }
 
   void publish(const robot::RobotState& s) {

@@ -67,7 +67,7 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
   const std::string urdf_path = o.urdf.empty() ? config::ConfigSet().robot_urdf().string() : o.urdf;
   PageData page;
   page.urdf = read_urdf(urdf_path);
-  const std::vector<std::string> joint_names = sim::load_robot_model(urdf_path).joint_names();
+  const std::vector<std::string> joint_names = sim::servo_joint_order(page.urdf, urdf_path);
   page.config_json = page_config(!o.replay.empty(), o.replay, urdf_path, o.max_rate_hz, joint_names);
   ServerOptions server_options;
   server_options.bind = o.bind;

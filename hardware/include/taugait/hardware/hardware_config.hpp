@@ -67,6 +67,11 @@ struct HardwareConfig {
     if (joints.size() == robot::kQuadratotJoints) return robot::kQuadratotJointNames[joint];
     return "joint " + std::to_string(joint);
   }
+  std::vector<std::string> joint_names() const {
+    std::vector<std::string> names;
+    for (std::size_t j = 0; j < joints.size(); ++j) names.push_back(joint_name(j));
+    return names;
+  }
   robot::DxlProtocol protocol() const { return joints[0].model->protocol; }
   bool operator==(const HardwareConfig&) const = default;
 };

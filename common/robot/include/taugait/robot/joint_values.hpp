@@ -39,19 +39,11 @@ class JointValues {
   bool empty() const { return size_ == 0; }
   T& operator[](std::size_t j) { return v_[checked_index(j)]; }
   const T& operator[](std::size_t j) const { return v_[checked_index(j)]; }
-  T* data() { return v_.data(); }
-  const T* data() const { return v_.data(); }
   T* begin() { return v_.data(); }
   T* end() { return v_.data() + size_; }
   const T* begin() const { return v_.data(); }
   const T* end() const { return v_.data() + size_; }
   void fill(T value) { std::fill_n(v_.begin(), size_, value); }
-  // Keeps the first values; new ones are `fill`.
-  void resize(std::size_t joints, T fill = T{}) {
-    const std::size_t n = checked_size(joints);
-    if (n > size_) std::fill(v_.begin() + size_, v_.begin() + n, fill);
-    size_ = n;
-  }
 
   friend bool operator==(const JointValues& a, const JointValues& b) {
     return a.size_ == b.size_ && std::equal(a.begin(), a.end(), b.begin());
