@@ -86,7 +86,7 @@ sim::TrialResult fake_trial(const msg::Genome& g) {
   sim::TrialResult t;
   t.fitness = t.fitness_distance = t.fitness_frequency = fake_fitness(g);
   t.distance = t.fitness / 10;
-  t.leg_frequency.assign(msg::LEG_COUNT, 1.0);
+  t.leg_frequency.assign(5, 1.0);  // the Quadratot's trial scores five legs
   return t;
 }
 

@@ -7,6 +7,8 @@ find_package(ZLIB REQUIRED)
 
 # The shipped ROS 2 .msg files, compiled in: the schemas of taugait's own types.
 file(GLOB msg_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ros/taugait_msgs/msg/*.msg)
+# Read at configure time: an edited .msg must configure again, or the build keeps the old text.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${msg_files})
 set(defs "")
 foreach(f IN LISTS msg_files)
   get_filename_component(name ${f} NAME_WE)

@@ -105,12 +105,13 @@ TEST(Dispatcher, ResultsFromElsewhereAreCountedAndIgnored) {
   h.answer(2);
   EXPECT_TRUE(h.d.done());
   EXPECT_EQ(h.d.answered_by(0), "a");
-  // F, then F_d, F_m, distance, phi_0..4, fell (a gait score's parts).
+  // F, then F_d, F_m, distance, phi_i per leg, fell (a gait score's parts).
   auto outcome = [](double f, double fd, double fm, double distance) {
     return taugait::evolution::Outcome{f, {fd, fm, distance, 1, 1, 1, 1, 1, 0}, ""};
   };
   EXPECT_EQ(Dispatcher::implausible(outcome(0.5, 0.5, 10, 0.1)), "");
-  EXPECT_EQ(Dispatcher::implausible({0.5, {0.5, 10, 0.1}, ""}), "3 metrics, not a gait score's 9");
+  EXPECT_EQ(Dispatcher::implausible({0.5, {0.5, 10, 0.1}, ""}),
+            "3 metrics, not a gait score's 4 to 36 (fitness_distance, ..., phi_i per leg, ..., fell)");
   // An uncapped distance term raises the bound for F and F_d, not for F_m.
   EXPECT_NE(Dispatcher::implausible(outcome(25, 25, 10, 2.5)), "");
   EXPECT_EQ(Dispatcher::implausible(outcome(25, 25, 10, 2.5), 1000), "");

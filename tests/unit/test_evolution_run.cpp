@@ -128,9 +128,14 @@ TEST(EvolutionRun, AnOutcomeThatIsNotAGaitScoreStopsTheGenerationWithNothingWrit
   const fs::path dir = fresh("foreign");
   es::EvolutionRun run(options(dir));
   auto v = outcomes(8, 1);
-  v[5].metrics.pop_back();  // an evaluator that does not score `fell`
+  v[5].metrics.resize(2);  // an evaluator that scores something else
   EXPECT_THAT([&] { run.record(v, 1.0); },
-              ThrowsMessage<ev::InvalidInput>(HasSubstr("an outcome with 8 metrics is not a gait score")));
+              ThrowsMessage<ev::InvalidInput>(HasSubstr("an outcome with 2 metrics, not a gait score's")));
+  v = outcomes(8, 1);
+  v[5].metrics.pop_back();  // one leg fewer: another robot's trial
+  EXPECT_THAT(
+      [&] { run.record(v, 1.0); },
+      ThrowsMessage<ev::InvalidInput>(HasSubstr("an outcome scores 4 legs where the generation's others score 5")));
   EXPECT_EQ(run.population().generation(), 0u);
   EXPECT_EQ(lines(dir / "generations.csv").size(), 1u) << "only the header";
   EXPECT_FALSE(fs::exists(dir / "champion.genome.yaml"));

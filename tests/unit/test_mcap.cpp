@@ -132,6 +132,18 @@ TEST(Ros2msgSchemas, CarryEveryUsedTypeAsASection) {
   EXPECT_FALSE(rec::ros2msg_schema("nav_msgs::msg::dds_::Odometry_").has_value());
 }
 
+TEST(Ros2msgSchemas, TheFiveLegEvaluationResultIsRetiredAndTodaysIsNot) {
+  const auto today = rec::ros2msg_schema("taugait::msg::dds_::EvaluationResult_");
+  ASSERT_TRUE(today.has_value());
+  EXPECT_NE(today->data.find("float64[<=32] leg_frequency"), std::string::npos);
+  EXPECT_FALSE(rec::retired_schema(*today).has_value());
+  rec::McapSchema old = *today;
+  old.data.replace(old.data.find("float64[<=32] leg_frequency"), 27, "float64[5] leg_frequency");
+  const auto why = rec::retired_schema(old);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_NE(why->find("five-leg form"), std::string::npos) << *why;
+}
+
 namespace {
 std::string file_bytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

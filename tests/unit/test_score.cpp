@@ -43,8 +43,8 @@ fs::path write(const std::string& name, const std::string& text) {
 TEST(Score, ThePartsAreNamedOnceInTheOutcomesOrder) {
   std::vector<std::string> names;
   for (const gait::ScorePart& p : gait::score_parts()) names.emplace_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"fitness_distance", "fitness_frequency", "distance", "phi_0", "phi_1",
-                                             "phi_2", "phi_3", "phi_4", "fell"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"fitness_distance", "fitness_frequency", "distance", "fell"}));
+  EXPECT_EQ(gait::leg_part_name(4), "phi_4");
   const gait::Score s = sample();
   const evolution::Outcome o = gait::to_outcome(s);
   EXPECT_EQ(o.fitness, 2.5);
@@ -54,21 +54,32 @@ TEST(Score, ThePartsAreNamedOnceInTheOutcomesOrder) {
 
 TEST(Score, AnOutcomeThatIsNotAGaitScoreIsRefusedAndAnErrorScoresNothing) {
   evolution::Outcome other{1.0, {0.5, 0.5}, ""};
-  EXPECT_THAT([&] { (void)gait::score_of(other); },
-              ThrowsMessage<evolution::InvalidInput>(HasSubstr("an outcome with 2 metrics is not a gait score")));
+  EXPECT_THAT(
+      [&] { (void)gait::score_of(other); },
+      ThrowsMessage<evolution::InvalidInput>(HasSubstr("an outcome with 2 metrics, not a gait score's 4 to 36")));
   other.error = "lost";
   EXPECT_EQ(gait::score_of(other), gait::Score{});
 }
 
-TEST(Score, ATrialOfMoreLegsThanAScoreCarriesIsRefusedAndFewerLeaveZeros) {
+TEST(Score, AScoreCarriesTheTrialsLegsUpToOnePerJoint) {
   sim::TrialResult t;
   t.fitness = 1;
   t.leg_frequency = {1.0, 2.0};
-  const gait::Score s = gait::score_of(t);
-  EXPECT_EQ(s.leg_frequency, (std::array<double, gait::kLegs>{1.0, 2.0, 0, 0, 0}));
-  t.leg_frequency.assign(6, 1.0);
-  EXPECT_THAT([&] { (void)gait::score_of(t); },
-              ThrowsMessage<evolution::InvalidInput>(HasSubstr("the trial scores 6 legs; a score carries at most 5")));
+  EXPECT_EQ(gait::score_of(t).leg_frequency, (std::vector<double>{1.0, 2.0}));
+  t.leg_frequency.assign(6, 1.25);  // a hexapod's
+  const gait::Score six = gait::score_of(t);
+  EXPECT_EQ(six.leg_frequency, t.leg_frequency);
+  const evolution::Outcome o = gait::to_outcome(six);
+  ASSERT_EQ(o.metrics.size(), 10u);
+  EXPECT_EQ(o.metrics[3], 1.25);
+  EXPECT_EQ(gait::score_of(o), six);
+  const auto info = gait::champion_info(six, 3);
+  EXPECT_EQ(info.at("phi_5"), 1.25);
+  t.leg_frequency.assign(33, 1.0);
+  EXPECT_THAT([&] { (void)gait::score_of(t); }, ThrowsMessage<evolution::InvalidInput>(
+                                                    HasSubstr("the trial scores 33 legs; a score carries at most 32")));
+  evolution::Outcome wide{1.0, std::vector<double>(4 + 33, 1.0), ""};
+  EXPECT_NE(gait::outcome_shape_problem(wide), "");
 }
 
 TEST(Score, AChampionFileHoldsTheScoreAndItsGenerationAsTheCommittedOnesDo) {
@@ -85,6 +96,7 @@ TEST(Score, AChampionFileHoldsTheScoreAndItsGenerationAsTheCommittedOnesDo) {
   for (const auto& [k, v] : committed.info) committed_keys.push_back(k);
   EXPECT_EQ(keys, committed_keys);
   EXPECT_EQ(info, committed.info);
+  EXPECT_EQ(c.score.leg_frequency.size(), 5u);
 }
 
 TEST(Score, AChampionFileWithoutAPartIsRefusedNamingIt) {
@@ -97,6 +109,10 @@ TEST(Score, AChampionFileWithoutAPartIsRefusedNamingIt) {
   f.info["generation"] = 2.5;
   EXPECT_THAT([&] { (void)gait::read_champion_info(f, "x"); },
               ThrowsMessage<evolution::InvalidInput>(HasSubstr("generation 2.5 is not a generation number")));
+  f = evolution::load_genome(kCommittedChampion);
+  f.info.erase("phi_2");
+  EXPECT_THAT([&] { (void)gait::read_champion_info(f, "gap"); },
+              ThrowsMessage<evolution::InvalidInput>(HasSubstr("'gap': its info has 'phi_3' but no 'phi_2'")));
 }
 
 TEST(Score, AResultFileReadsBackExactly) {
@@ -115,9 +131,9 @@ TEST(Score, AResultFileWithoutAPartIsRefusedNamingIt) {
   EXPECT_THAT([&] { (void)gait::read_result_file(p); },
               ThrowsMessage<evolution::InvalidInput>(HasSubstr("has no 'fitness_frequency'")));
   const fs::path legs = write("score_legs.json", R"({"fitness": 1, "fitness_distance": 1, "fitness_frequency": 1,
-      "distance": 0.1, "fell": false, "leg_frequency": [1, 1]})");
+      "distance": 0.1, "fell": false, "leg_frequency": 1})");
   EXPECT_THAT([&] { (void)gait::read_result_file(legs); },
-              ThrowsMessage<evolution::InvalidInput>(HasSubstr("'leg_frequency' is not a list of 5")));
+              ThrowsMessage<evolution::InvalidInput>(HasSubstr("'leg_frequency' is not a list of at most 32 numbers")));
   const fs::path word = write("score_word.json", R"({"fitness": "high", "fitness_distance": 1,
       "fitness_frequency": 1, "distance": 0.1, "fell": false, "leg_frequency": [1, 1, 1, 1, 1]})");
   EXPECT_THAT([&] { (void)gait::read_result_file(word); },

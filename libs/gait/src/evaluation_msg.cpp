@@ -1,19 +1,13 @@
 #include <taugait/gait/evaluation_msg.hpp>
 
 #include <string>
-#include <tuple>
-#include <type_traits>
 #include <utility>
 
 #include <taugait/errors/errors.hpp>
 
 namespace taugait::gait {
 
-static_assert(msg::LEG_COUNT == kLegs, "the wire's legs and the score's legs are the same list");
-static_assert(
-    std::tuple_size_v<std::remove_reference_t<decltype(std::declval<msg::EvaluationResult&>().leg_frequency())>> ==
-        msg::LEG_COUNT,
-    "idl/evaluation.idl: leg_frequency has LEG_COUNT elements");
+static_assert(msg::LEG_MAX == kMaxLegs, "the wire's legs and the score's legs have one bound");
 
 msg::EvaluationResult reply_to(const msg::EvaluationRequest& request, const std::string& worker) {
   msg::EvaluationResult r;

@@ -14,27 +14,24 @@ namespace ev = evolution;
 
 namespace {
 
-template <std::size_t Leg>
-constexpr ScorePart leg_part(std::string_view name) {
-  return {name, [](const Score& s) { return s.leg_frequency[Leg]; },
-          [](Score& s, double v) { s.leg_frequency[Leg] = v; }, static_cast<int>(Leg)};
-}
-
-constexpr std::array<ScorePart, 4 + kLegs> kParts{{
+constexpr std::array<ScorePart, 4> kParts{{
     {"fitness_distance", [](const Score& s) { return s.fitness_distance; },
      [](Score& s, double v) { s.fitness_distance = v; }},
     {"fitness_frequency", [](const Score& s) { return s.fitness_frequency; },
      [](Score& s, double v) { s.fitness_frequency = v; }},
     {"distance", [](const Score& s) { return s.distance; }, [](Score& s, double v) { s.distance = v; }},
-    leg_part<0>("phi_0"),
-    leg_part<1>("phi_1"),
-    leg_part<2>("phi_2"),
-    leg_part<3>("phi_3"),
-    leg_part<4>("phi_4"),
-    {"fell", [](const Score& s) { return s.fell ? 1.0 : 0.0; }, [](Score& s, double v) { s.fell = v > 0.5; }, -1, true,
+    {"fell", [](const Score& s) { return s.fell ? 1.0 : 0.0; }, [](Score& s, double v) { s.fell = v > 0.5; }, true,
      false},
 }};
-static_assert(kLegs == 5, "kParts lists phi_0..phi_4");
+// The legs come before this part in an outcome's metrics.
+constexpr std::size_t kFirstAfterLegs = 3;
+
+// Whether `key` is phi_k for some k < legs.
+bool is_leg_below(const std::string& key, std::size_t legs) {
+  for (std::size_t k = 0; k < legs; ++k)
+    if (key == leg_part_name(k)) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -42,16 +39,20 @@ std::span<const ScorePart> score_parts() {
   return kParts;
 }
 
+std::string leg_part_name(std::size_t leg) {
+  return fmt::format("phi_{}", leg);
+}
+
 Score score_of(const sim::TrialResult& r) {
-  if (r.leg_frequency.size() > kLegs)
+  if (r.leg_frequency.size() > kMaxLegs)
     throw BadInput(fmt::format("the trial scores {} legs; a score carries at most {} (trial.yaml: legs)",
-                               r.leg_frequency.size(), kLegs));
+                               r.leg_frequency.size(), kMaxLegs));
   Score s;
   s.fitness = r.fitness;
   s.fitness_distance = r.fitness_distance;
   s.fitness_frequency = r.fitness_frequency;
   s.distance = r.distance;
-  for (std::size_t i = 0; i < r.leg_frequency.size(); ++i) s.leg_frequency[i] = r.leg_frequency[i];
+  s.leg_frequency = r.leg_frequency;
   s.fell = r.fell;
   return s;
 }
@@ -59,19 +60,32 @@ Score score_of(const sim::TrialResult& r) {
 ev::Outcome to_outcome(const Score& s) {
   ev::Outcome o;
   o.fitness = s.fitness;
-  o.metrics.reserve(kParts.size());
-  for (const ScorePart& p : kParts) o.metrics.push_back(p.get(s));
+  o.metrics.reserve(kParts.size() + s.leg_frequency.size());
+  for (std::size_t i = 0; i < kParts.size(); ++i) {
+    if (i == kFirstAfterLegs) o.metrics.insert(o.metrics.end(), s.leg_frequency.begin(), s.leg_frequency.end());
+    o.metrics.push_back(kParts[i].get(s));
+  }
   return o;
+}
+
+std::string outcome_shape_problem(const ev::Outcome& o) {
+  if (!o.error.empty()) return "";
+  if (o.metrics.size() < kParts.size() || o.metrics.size() > kParts.size() + kMaxLegs)
+    return fmt::format("{} metrics, not a gait score's {} to {} ({}, ..., phi_i per leg, ..., {})", o.metrics.size(),
+                       kParts.size(), kParts.size() + kMaxLegs, kParts.front().name, kParts.back().name);
+  return "";
 }
 
 Score score_of(const ev::Outcome& o) {
   Score s;
   if (!o.error.empty()) return s;
-  if (o.metrics.size() != kParts.size())
-    throw BadInput(fmt::format("an outcome with {} metrics is not a gait score (which has {}: {}, ...)",
-                               o.metrics.size(), kParts.size(), kParts[0].name));
+  if (const std::string problem = outcome_shape_problem(o); !problem.empty())
+    throw BadInput(fmt::format("an outcome with {}", problem));
   s.fitness = o.fitness;
-  for (std::size_t i = 0; i < kParts.size(); ++i) kParts[i].set(s, o.metrics[i]);
+  const std::size_t legs = o.metrics.size() - kParts.size();
+  for (std::size_t i = 0; i < kFirstAfterLegs; ++i) kParts[i].set(s, o.metrics[i]);
+  s.leg_frequency.assign(o.metrics.begin() + kFirstAfterLegs, o.metrics.begin() + kFirstAfterLegs + legs);
+  for (std::size_t i = kFirstAfterLegs; i < kParts.size(); ++i) kParts[i].set(s, o.metrics[i + legs]);
   return s;
 }
 
@@ -79,6 +93,7 @@ std::map<std::string, double> champion_info(const Score& s, std::uint32_t genera
   std::map<std::string, double> info{{"fitness", s.fitness}, {"generation", generation}};
   for (const ScorePart& p : kParts)
     if (p.in_champion_file) info[std::string(p.name)] = p.get(s);
+  for (std::size_t k = 0; k < s.leg_frequency.size(); ++k) info[leg_part_name(k)] = s.leg_frequency[k];
   return info;
 }
 
@@ -93,6 +108,17 @@ ChampionInfo read_champion_info(const ev::GenomeFile& champion, const std::files
   c.score.fitness = at("fitness");
   for (const ScorePart& p : kParts)
     if (p.in_champion_file) p.set(c.score, at(p.name));
+  std::vector<double>& legs = c.score.leg_frequency;
+  while (legs.size() < kMaxLegs)
+    if (const auto it = champion.info.find(leg_part_name(legs.size())); it != champion.info.end())
+      legs.push_back(it->second);
+    else
+      break;
+  // A leg after a gap would be read as a different robot's score: refused, not dropped.
+  for (const auto& [key, value] : champion.info)
+    if (key.starts_with("phi_") && !is_leg_below(key, legs.size()))
+      throw BadInput(
+          fmt::format("'{}': its info has '{}' but no '{}'", file.string(), key, leg_part_name(legs.size())));
   const double g = at("generation");
   if (!(g >= 0 && g <= 4294967295.0 && g == static_cast<double>(static_cast<std::uint32_t>(g))))
     throw BadInput(fmt::format("'{}': generation {} is not a generation number", file.string(), g));
@@ -103,11 +129,9 @@ ChampionInfo read_champion_info(const ev::GenomeFile& champion, const std::files
 std::string result_json(const Score& s, double fall_time) {
   nlohmann::json j;
   j["fitness"] = s.fitness;
-  j["leg_frequency"] = nlohmann::json::array();
+  j["leg_frequency"] = s.leg_frequency;
   for (const ScorePart& p : kParts) {
-    if (p.leg >= 0)
-      j["leg_frequency"].push_back(p.get(s));
-    else if (p.flag)
+    if (p.flag)
       j[std::string(p.name)] = p.get(s) > 0.5;
     else
       j[std::string(p.name)] = p.get(s);
@@ -139,12 +163,12 @@ Score read_result_file(const std::filesystem::path& file) {
   Score s;
   s.fitness = number(node("fitness"), "fitness");
   const YAML::Node legs = node("leg_frequency");
-  if (!legs.IsSequence() || legs.size() != kLegs)
-    throw BadInput(fmt::format("result file '{}': 'leg_frequency' is not a list of {}", file.string(), kLegs));
+  if (!legs.IsSequence() || legs.size() > kMaxLegs)
+    throw BadInput(
+        fmt::format("result file '{}': 'leg_frequency' is not a list of at most {} numbers", file.string(), kMaxLegs));
+  for (const YAML::Node& leg : legs) s.leg_frequency.push_back(number(leg, "leg_frequency"));
   for (const ScorePart& p : kParts) {
-    if (p.leg >= 0) {
-      p.set(s, number(legs[static_cast<std::size_t>(p.leg)], "leg_frequency"));
-    } else if (p.flag) {
+    if (p.flag) {
       try {
         p.set(s, node(p.name).as<bool>() ? 1.0 : 0.0);
       } catch (const YAML::Exception&) {

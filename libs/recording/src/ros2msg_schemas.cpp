@@ -79,4 +79,12 @@ std::optional<McapSchema> ros2msg_schema(const std::string& dds) {
   return s;
 }
 
+std::optional<std::string> retired_schema(const McapSchema& schema) {
+  if (schema.name == "taugait/msg/EvaluationResult" &&
+      schema.data.find("float64[5] leg_frequency") != std::string::npos)
+    return "an EvaluationResult of the five-leg form (float64[5] leg_frequency), which today's participants "
+           "cannot read and nothing converts; the run's generations.csv and champion files hold its scores";
+  return std::nullopt;
+}
+
 }  // namespace taugait::recording

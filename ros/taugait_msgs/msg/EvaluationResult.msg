@@ -1,5 +1,5 @@
 # A worker's score of one trial (taugait idl/evaluation.idl).
-uint32 LEG_COUNT=5
+uint32 LEG_MAX=32
 
 string<=64 run_id
 uint32 generation
@@ -10,7 +10,7 @@ float64 fitness
 float64 fitness_distance
 float64 fitness_frequency
 float64 distance
-float64[5] leg_frequency
+float64[<=32] leg_frequency
 bool fell
 float64 wall_time
 string<=256 error

@@ -22,8 +22,7 @@ Dispatcher::Dispatcher(DispatchSettings settings) : settings_(std::move(settings
 std::string Dispatcher::implausible(const evolution::Outcome& o, double max_fitness) {
   auto within = [](double v, double hi) { return std::isfinite(v) && v >= 0 && v <= hi; };
   if (!within(o.fitness, max_fitness)) return fmt::format("fitness {} outside [0, {}]", o.fitness, max_fitness);
-  if (o.error.empty() && o.metrics.size() != gait::score_parts().size())
-    return fmt::format("{} metrics, not a gait score's {}", o.metrics.size(), gait::score_parts().size());
+  if (std::string shape = gait::outcome_shape_problem(o); !shape.empty()) return shape;
   const gait::Score score = gait::score_of(o);
   const double fd = score.fitness_distance, fm = score.fitness_frequency;
   if (!within(fd, max_fitness)) return fmt::format("F_d {} outside [0, {}]", fd, max_fitness);

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <optional>
 
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/config/config_set.hpp>
@@ -156,7 +157,17 @@ GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, 
   // Every outcome read as a score first: one from another evaluator stops the run before anything is written.
   std::vector<gait::Score> scores;
   scores.reserve(outcomes.size());
-  for (const ev::Outcome& out : outcomes) scores.push_back(gait::score_of(out));
+  std::optional<std::size_t> legs;  // of the first scored trial; every other must score as many
+  for (const ev::Outcome& out : outcomes) {
+    scores.push_back(gait::score_of(out));
+    if (!out.error.empty()) continue;
+    if (!legs) legs = scores.back().leg_frequency.size();
+    if (scores.back().leg_frequency.size() != *legs)
+      throw BadInput(
+          fmt::format("an outcome scores {} legs where the generation's others score {}: its "
+                      "evaluator runs another robot's trial",
+                      scores.back().leg_frequency.size(), *legs));
+  }
   std::vector<double> f, fd, fm, dist;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const auto& out = outcomes[i];

@@ -226,6 +226,12 @@ int topic_play(const dds::DdsOptions& options, const PlayOptions& o, std::ostrea
       spdlog::warn("channel {} ({}) names no DDS type: not played", id, ch.topic);
       continue;
     }
+    if (const auto schema = file.schemas.find(ch.schema_id); schema != file.schemas.end()) {
+      if (const auto why = rec::retired_schema(schema->second)) {
+        spdlog::warn("channel {} ({}) is {}: not played", id, ch.topic, *why);
+        continue;
+      }
+    }
     Played p{fdds::TypeSupport(new dds::RawPubSubType(type)), nullptr};
     dds::WriterOptions wo;
     wo.role = msg::QosRole::reliable;  // any role: the recorded QoS replaces it

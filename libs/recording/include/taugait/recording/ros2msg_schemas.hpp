@@ -18,4 +18,9 @@ std::optional<std::string> ros_type_name(const std::string& dds_type_name);
 // The schema of a DDS type, or nullopt when taugait has no definition for it.
 std::optional<McapSchema> ros2msg_schema(const std::string& dds_type_name);
 
+// Why a recorded schema is of a retired layout that nothing converts and today's participants
+// would misread, or nullopt. Today: taugait/msg/EvaluationResult with `float64[5] leg_frequency`
+// (before a score carried one phi_i per leg of any robot).
+std::optional<std::string> retired_schema(const McapSchema& schema);
+
 }  // namespace taugait::recording

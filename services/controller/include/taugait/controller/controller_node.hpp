@@ -33,7 +33,7 @@ struct ReplayOptions {
   bool lockstep = false;  // lock-step with a lock-step simulator (deterministic) instead of real time
   std::string csv;        // joint signals out
   // The score as a JSON object (fitness, fitness_distance, fitness_frequency, distance, fell,
-  // fall_time, leg_frequency[5]; doubles exact), written atomically once the trial has finished:
+  // fall_time, leg_frequency, one per leg; doubles exact), written atomically once the trial has finished:
   // what programs read, instead of the printed line. Not written for an interrupted trial.
   std::string result_file;
   std::string config_dir;

@@ -54,7 +54,8 @@ struct DispatchCounters {
                 workers_lost = 0, mismatched_workers = 0, unreachable_workers = 0;
 };
 
-// One result as it arrives; `outcome` is a gait::Score's (gait/score.hpp: F, then F_d, F_m, distance, phi_0..4, fell).
+// One result as it arrives; `outcome` is a gait::Score's (gait/score.hpp: F, then F_d, F_m, distance, phi_i per leg,
+// fell).
 struct ArrivedResult {
   std::string run_id;
   std::uint32_t generation = 0;
