@@ -61,7 +61,7 @@ void Trial(benchmark::State& state, bool walking) {
 const sim::SimSetup& hexapod() {
   static const sim::SimSetup s = [] {
     sim::SimSetup h = base();
-    h.model = sim::load_robot_model(std::string(TAUGAIT_SOURCE_DIR) + "/configs/robot/hexapod.urdf");
+    h.model = sim::load_robot_model(std::string(TAUGAIT_SOURCE_DIR) + "/configs/robots/hexapod/robot.urdf");
     h.trial.legs = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}, {12, 13, 14}, {15, 16, 17}};
     return h;
   }();

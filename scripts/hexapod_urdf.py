@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Writes configs/robot/hexapod.urdf: an 18-servo AX-12A hexapod (three joints per leg) for taugait.
+"""Writes configs/robots/hexapod/robot.urdf: an 18-servo AX-12A hexapod (three joints per leg) for taugait.
 
-    python3 scripts/hexapod_urdf.py > configs/robot/hexapod.urdf
+    python3 scripts/hexapod_urdf.py > configs/robots/hexapod/robot.urdf
 
 The URDF is generated so that every mass and inertia follows from the numbers below by one
 formula (solid boxes and spheres); the sources of the numbers are in docs/hexapod.md.

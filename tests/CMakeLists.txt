@@ -88,7 +88,7 @@ taugait_test(test_score LABEL unit SOURCES unit/test_score.cpp LIBS taugait_gait
 taugait_test(test_substrate_generator LABEL unit SOURCES unit/test_substrate_generator.cpp LIBS taugait_gait fmt::fmt)
 pkg_check_modules(TEST_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 taugait_test(test_hexapod_urdf LABEL unit SOURCES unit/test_hexapod_urdf.cpp
-             LIBS taugait_gait taugait_sim taugait_evolution taugait_errors PkgConfig::TEST_URDFDOM)
+             LIBS taugait_gait taugait_sim taugait_evolution taugait_errors taugait_hardware PkgConfig::TEST_URDFDOM)
 taugait_test(test_study_progress LABEL unit SOURCES unit/test_study_progress.cpp LIBS taugait_experiment)
 taugait_test(test_committed_champions LABEL unit SOURCES unit/test_committed_champions.cpp LIBS taugait_gait taugait_evolution_service TIMEOUT 300)
 taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.cpp LIBS taugait_controller)

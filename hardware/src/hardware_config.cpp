@@ -15,8 +15,8 @@ namespace taugait::hardware {
 
 std::string default_hardware_config_path() {
   // The installed or source tree's, not TAUGAIT_CONFIG_DIR's: a bus config is per robot, not per
-  // simulated set-up.
-  return (config::data_dir() / "configs" / config::config_file::hardware).string();
+  // simulated set-up. The robot: --robot / TAUGAIT_ROBOT (robots/<name>/hardware.yaml).
+  return config::ConfigSet(config::data_dir() / "configs").hardware().string();
 }
 
 HardwareConfig load_hardware_config(const std::string& path) {
@@ -73,6 +73,7 @@ HardwareConfig load_hardware_config(const std::string& path) {
     c.joints[j].name = jr.text("name", "");
     c.joints[j].id = static_cast<std::uint8_t>(jr.integer("id", static_cast<int>(j), 0, 253));
     c.joints[j].offset = jr.number("offset", 0, -3.2, 3.2);
+    c.joints[j].limit = jr.number("limit", 0, 0, 3.2);  // 0 = leg_limit
     c.joints[j].direction = jr.integer("direction", 1, -1, 1);
     if (c.joints[j].direction == 0) jr.fail("direction", "must be 1 or -1");
     const std::string model = jr.text("model", std::string(c.joints[j].model->name));
@@ -120,8 +121,8 @@ void save_hardware_config(const HardwareConfig& c, const std::string& path, cons
   std::string out;
   if (!header.empty()) out += "# " + header + "\n";
   out += c.protocol() == robot::DxlProtocol::v1
-             ? "# The Quadratot's AX-12A bus. Angle = direction * (units - 512) * 0.2933 deg + offset.\n"
-             : "# The Quadratot's X-series bus. Angle = direction * (counts - 2048) * 0.0879 deg + offset.\n";
+             ? "# An AX-series bus. Angle = direction * (units - 512) * 0.2933 deg + offset.\n"
+             : "# An X-series bus. Angle = direction * (counts - 2048) * 0.0879 deg + offset.\n";
   out += fmt::format("port: {}\nbaud: {}\n", c.port, c.baud);
   out += "adapter_latency_ms: " + (c.adapter_latency_ms ? num(*c.adapter_latency_ms) : std::string("auto")) +
          "   # auto = the USB adapter's latency_timer\n";
@@ -132,8 +133,10 @@ void save_hardware_config(const HardwareConfig& c, const std::string& path, cons
   out += "joints:\n";
   for (std::size_t j = 0; j < c.joints.size(); ++j) {
     const std::string name = c.joints[j].name.empty() ? "" : ", name: " + c.joints[j].name;
-    out += fmt::format("  - {{id: {}, model: {}, offset: {}, direction: {}{}}}   # {}\n", int(c.joints[j].id),
-                       c.joints[j].model->name, num(c.joints[j].offset), c.joints[j].direction, name, c.joint_name(j));
+    const std::string limit = c.joints[j].limit > 0 ? ", limit: " + num(c.joints[j].limit) : "";
+    out += fmt::format("  - {{id: {}, model: {}, offset: {}, direction: {}{}{}}}   # {}\n", int(c.joints[j].id),
+                       c.joints[j].model->name, num(c.joints[j].offset), c.joints[j].direction, name, limit,
+                       c.joint_name(j));
   }
   out += "leg_limit: " + num(c.leg_limit) + "\nmidline_limit: " + num(c.midline_limit) + "\ncrouch: [";
   for (std::size_t j = 0; j < c.crouch.size(); ++j) out += (j ? ", " : "") + num(c.crouch[j]);

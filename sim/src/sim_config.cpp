@@ -52,6 +52,16 @@ TrialParams parse_trial_params(const std::string& yaml, const std::string& origi
   return p;
 }
 
+std::vector<std::vector<int>> load_legs(const std::string& path) {
+  FieldReader r(config::load_file(path), path);
+  std::vector<std::vector<int>> legs;
+  config::ReadFields read{r};
+  read.index_lists("legs", legs, 31);  // as trial.yaml's; load_sim_setup checks the robot's joints
+  r.finish();
+  if (legs.empty()) r.fail("legs", "is missing or empty: the robot's legs for F_m, e.g. [[0, 1, 2], [3, 4, 5]]");
+  return legs;
+}
+
 double max_plausible_fitness(const TrialParams& p) {
   return p.distance_cap ? 10.0 : 10.0 * 100.0 / p.target_distance;
 }

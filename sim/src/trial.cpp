@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <type_traits>
@@ -22,11 +23,14 @@ SimSetup load_sim_setup(const std::string& dir_in) {
   s.servo = load_servo_params(configs.servo().string());
   s.physics = load_physics_params(configs.physics().string());
   s.trial = load_trial_params(configs.trial().string());
+  // A robot with its own legs file brings its legs; trial.yaml's are the Quadratot's.
+  const std::filesystem::path legs_file = configs.legs().empty() ? configs.trial() : configs.legs();
+  if (!configs.legs().empty()) s.trial.legs = load_legs(legs_file.string());
   for (const auto& leg : s.trial.legs)
     for (int j : leg)
       if (static_cast<std::size_t>(j) >= s.model.joint_count())
-        throw BadInput(fmt::format("{}: legs: joint {} is not one of the robot's {} joints ({})",
-                                   configs.trial().string(), j, s.model.joint_count(), configs.robot_urdf().string()));
+        throw BadInput(fmt::format("{}: legs: joint {} is not one of the robot's {} joints ({})", legs_file.string(), j,
+                                   s.model.joint_count(), configs.robot_urdf().string()));
   return s;
 }
 

@@ -73,7 +73,7 @@ TEST(GenomeDraw, DotTextGoesWhereItIsToldAndARefusalWritesNothing) {
 TEST(GenomeDraw, TheHexapodsSubstrateIsDrawnFromItsOwnLayout) {
   const std::string dot = ::testing::TempDir() + "hexapod.dot";
   Process p({taugait_bin(), "genome", "draw", kChampion, "--substrate", "--layout",
-             std::string(TAUGAIT_SOURCE_DIR) + "/configs/substrate/hexapod.yaml", "-o", dot});
+             std::string(TAUGAIT_SOURCE_DIR) + "/configs/robots/hexapod/substrate.yaml", "-o", dot});
   ASSERT_EQ(p.wait(60s), std::optional<int>(0)) << p.err();
   const std::string text = read(dot);
   EXPECT_NE(text.find("i19 [label="), std::string::npos);

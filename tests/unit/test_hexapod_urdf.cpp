@@ -1,4 +1,4 @@
-// The second robot's model, configs/robot/hexapod.urdf (docs/hexapod.md): the output of
+// The second robot's model, configs/robots/hexapod/robot.urdf (docs/hexapod.md): the output of
 // scripts/hexapod_urdf.py, accepted by check_urdf, 18 revolute joints in servo order with the
 // AX-12A's effort and speed, physically possible inertias; and its substrate is the generator's.
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,7 +20,9 @@
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/gait_controller.hpp>
 #include <taugait/gait/joint_roles.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/gait/substrate_generator.hpp>
+#include <taugait/hardware/hardware_config.hpp>
 #include <taugait/sim/kinematic_tree.hpp>
 #include <taugait/sim/robot_model.hpp>
 #include <taugait/sim/trial.hpp>
@@ -33,7 +36,7 @@ namespace ev = taugait::evolution;
 using namespace std::chrono_literals;
 
 const fs::path kSource(TAUGAIT_SOURCE_DIR);
-const fs::path kUrdf = kSource / "configs/robot/hexapod.urdf";
+const fs::path kUrdf = kSource / "configs/robots/hexapod/robot.urdf";
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -41,6 +44,15 @@ std::string read_text(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
+// TAUGAIT_ROBOT for one test (what --robot sets for a command and the processes it starts).
+class RobotEnv {
+ public:
+  explicit RobotEnv(const char* name) { setenv("TAUGAIT_ROBOT", name, 1); }
+  ~RobotEnv() { unsetenv("TAUGAIT_ROBOT"); }
+  RobotEnv(const RobotEnv&) = delete;
+  RobotEnv& operator=(const RobotEnv&) = delete;
+};
 
 std::vector<std::string> servo_order() {
   std::vector<std::string> names;
@@ -52,7 +64,7 @@ std::vector<std::string> servo_order() {
 TEST(HexapodUrdf, IsTheScriptsOutputAndPassesCheckUrdf) {
   taugait::test::Process script({"/usr/bin/python3", (kSource / "scripts/hexapod_urdf.py").string()});
   ASSERT_EQ(script.wait(30s), std::optional<int>(0)) << script.err();
-  EXPECT_EQ(script.out(), read_text(kUrdf)) << "configs/robot/hexapod.urdf is not what the script writes now";
+  EXPECT_EQ(script.out(), read_text(kUrdf)) << "configs/robots/hexapod/robot.urdf is not what the script writes now";
   taugait::test::Process check({"/usr/bin/check_urdf", kUrdf.string()});
   ASSERT_EQ(check.wait(30s), std::optional<int>(0)) << check.out() << check.err();
   EXPECT_NE(check.out().find("Successfully Parsed XML"), std::string::npos) << check.out();
@@ -100,7 +112,7 @@ TEST(HexapodUrdf, ItsSubstrateIsTheGeneratorsCellForCell) {
   EXPECT_EQ(g.rows, 9u);
   EXPECT_FALSE(g.mirrored);
   EXPECT_TRUE(g.middle.empty()) << "no body joint";
-  const ev::SubstrateLayout committed = ev::load_substrate_layout(kSource / "configs/substrate/hexapod.yaml");
+  const ev::SubstrateLayout committed = ev::load_substrate_layout(kSource / "configs/robots/hexapod/substrate.yaml");
   const ev::SubstrateLayout quadratot = ev::load_substrate_layout(kSource / "configs/substrate/quadratot.yaml");
   auto same = [](const std::vector<ev::SubstrateCell>& a, const std::vector<ev::SubstrateCell>& b) {
     return std::equal(a.begin(), a.end(), b.begin(), b.end(),
@@ -122,7 +134,7 @@ TEST(HexapodUrdf, ItsSubstrateIsTheGeneratorsCellForCell) {
 // 18 joints within the URDF's limits, and they move. A robot of another joint count says so by
 // name when handed these targets.
 TEST(HexapodUrdf, TheGaitControllerDrivesItsEighteenJoints) {
-  const auto layout = taugait::gait::load_gait_substrate(kSource / "configs/substrate/hexapod.yaml", 18);
+  const auto layout = taugait::gait::load_gait_substrate(kSource / "configs/robots/hexapod/substrate.yaml", 18);
   const auto model = urdf::parseURDF(read_text(kUrdf));
   ASSERT_TRUE(model);
   std::vector<taugait::gait::JointRange> ranges;
@@ -163,10 +175,12 @@ TEST(HexapodUrdf, ATrialRunsItsEighteenJointsInTheSimulator) {
   namespace gait = taugait::gait;
   const taugait::sim::RobotModel model = taugait::sim::load_robot_model(kUrdf);
   EXPECT_EQ(model.joint_names(), servo_order());
+  const RobotEnv robot("hexapod");  // the set-up of configs/robots/hexapod/, as --robot hexapod selects it
   gait::GaitSetup setup = gait::load_gait_setup(ev::Method::tau_hyperneat, (kSource / "configs").string());
-  setup.sim.model = model;
-  setup.layout = gait::load_gait_substrate(kSource / "configs/substrate/hexapod.yaml", model.joint_count());
-  setup.sim.trial.legs = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}, {12, 13, 14}, {15, 16, 17}};
+  EXPECT_EQ(setup.sim.model.joint_names(), servo_order());
+  EXPECT_EQ(setup.sim.trial.legs,
+            (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}, {12, 13, 14}, {15, 16, 17}}))
+      << "the robot's legs.yaml, not trial.yaml's";
   setup.sim.trial.duration = 2;
   const auto champion =
       ev::load_genome(kSource / "docs/results/paper-tau-zero/study/tau-hyperneat-1/champion.genome.yaml");
@@ -205,3 +219,31 @@ TEST(HexapodUrdf, ALegBeyondTheRobotsJointsIsRefusedByName) {
 }
 
 }  // namespace
+
+// The hexapod is data: its servo table names the URDF's joints in servo order with ids 1..18 and
+// the URDF's limits, and the set-up's fingerprint covers its files by their places, so a worker of
+// the Quadratot's set-up is never sent the hexapod's genomes.
+TEST(HexapodUrdf, ItsServoTableAndFingerprintAreItsOwn) {
+  namespace hw = taugait::hardware;
+  const taugait::sim::RobotModel model = taugait::sim::load_robot_model(kUrdf);
+  const hw::HardwareConfig bus = hw::load_hardware_config((kSource / "configs/robots/hexapod/hardware.yaml").string());
+  ASSERT_EQ(bus.joint_count(), 18u);
+  EXPECT_EQ(bus.joint_names(), servo_order());
+  for (std::size_t j = 0; j < 18; ++j) {
+    EXPECT_EQ(bus.joints[j].id, j + 1) << j;
+    EXPECT_NEAR(bus.limit(j), model.joints[j].upper, 1e-6) << servo_order()[j];
+    EXPECT_LE(std::abs(bus.crouch[j]), bus.limit(j)) << j;
+  }
+  const std::string quadratot = taugait::gait::setup_fingerprint((kSource / "configs").string());
+  std::string hexapod;
+  {
+    const RobotEnv robot("hexapod");
+    hexapod = taugait::gait::setup_fingerprint((kSource / "configs").string());
+    EXPECT_EQ(hw::default_hardware_config_path(), (kSource / "configs/robots/hexapod/hardware.yaml").string());
+  }
+  EXPECT_NE(hexapod.find(" robots/hexapod/robot.urdf="), std::string::npos) << hexapod;
+  EXPECT_NE(hexapod.find(" robots/hexapod/legs.yaml="), std::string::npos) << hexapod;
+  EXPECT_EQ(hexapod.find("quadratot"), std::string::npos) << hexapod;
+  EXPECT_NE(quadratot.find(" robot/quadratot.urdf="), std::string::npos) << quadratot;
+  EXPECT_NE(taugait::gait::fingerprint_difference(hexapod, quadratot), "");
+}

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/field_reader.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/errors/errors.hpp>
@@ -130,6 +131,10 @@ fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file
                              const fs::path& out, const fs::path& neat_file) {
   const fs::path base(base_config_dir);
   const std::string where = "experiment '" + e.name + "' (" + file.string() + ")";
+  // A study's copy keeps the layout before robots/, which holds the Quadratot's files only.
+  if (const config::ConfigSet set(base_config_dir); set.robot() != config::kDefaultRobot)
+    throw BadInput(where + ": studies run on the Quadratot; robot '" + set.robot() +
+                   "' (--robot) is not supported by " + "`experiment` yet (use `evolve --robot " + set.robot() + "`)");
   auto write = [&](const std::string& key, const std::string& relative, const fs::path& from = {}) {
     const std::string text = read_all(from.empty() ? base / relative : from);
     fs::create_directories((out / relative).parent_path());

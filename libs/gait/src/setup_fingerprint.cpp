@@ -20,9 +20,7 @@ namespace taugait::gait {
 
 namespace {
 
-// The files load_gait_setup and load_sim_setup read, in a fixed order.
 namespace cf = config::config_file;
-constexpr std::string_view kFiles[] = {cf::robot_urdf, cf::servo, cf::physics, cf::trial, cf::substrate};
 
 // A number as the shortest text that reads back to the same double ("0.50", "5e-1" -> "0.5"), or
 // nullopt when `text` is not wholly a finite number.
@@ -154,8 +152,10 @@ std::string setup_fingerprint(const std::string& config_dir, const std::string& 
   const config::ConfigSet configs(config_dir);
   const bool legacy = form_of(like) == kLegacyFormat;
   std::string out = legacy ? kLegacyFormat : kFormat;
-  for (const std::string_view file : kFiles) {
-    const std::string content = content_of(std::string(file), configs.file(file).string());
+  // The files load_gait_setup and load_sim_setup read (the robot's among them, by their places:
+  // a set-up of another robot differs in its files' names too).
+  for (const std::string& file : configs.setup_files()) {
+    const std::string content = content_of(file, configs.file(file).string());
     const std::uint64_t h = config::fnv1a64(content, legacy ? config::kLegacyBasis : config::kFnv1aBasis);
     out += fmt::format(" {}={:08x}", file, static_cast<std::uint32_t>(h));
   }

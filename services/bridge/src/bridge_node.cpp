@@ -210,11 +210,13 @@ void run_bus(Hardware& h, const hw::HardwareConfig& config, BusMailbox& mailbox,
   }
 }
 
-// --urdf, or the URDF beside the hardware config (its config dir's robot/).
+// --urdf, or the URDF beside the hardware config: robots/<name>/robot.urdf beside
+// robots/<name>/hardware.yaml, else its config dir's robot/quadratot.urdf.
 std::filesystem::path bridge_urdf(const BridgeOptions& o) {
   if (!o.urdf.empty()) return o.urdf;
   const std::filesystem::path bus_config = o.config.empty() ? hw::default_hardware_config_path() : o.config;
-  return config::ConfigSet(bus_config.parent_path().parent_path()).robot_urdf();
+  if (bus_config.filename() == config::robot_file::hardware) return bus_config.parent_path() / config::robot_file::urdf;
+  return config::ConfigSet(bus_config.parent_path().parent_path(), std::string(config::kDefaultRobot)).robot_urdf();
 }
 
 // The robot's name from its URDF; a bridge without one still names the joints.

@@ -56,6 +56,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--domain", o.dds.domain, "DDS domain id [env TAUGAIT_DOMAIN]")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  app.add_option("--robot", o.robot,
+                 "The robot: the config set's robots/NAME/ (URDF, servo table, substrate, legs), for this command "
+                 "and every process it starts [default: quadratot; env TAUGAIT_ROBOT]");
   app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, critical or off [env TAUGAIT_LOG_LEVEL]")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();

@@ -69,7 +69,7 @@ void add_genome_commands(CLI::App& app, int& status) {
   d->add_option("--config-dir", o->config_dir, "Where substrate/quadratot.yaml is [default: the built-in configs/]")
       ->check(CLI::ExistingDirectory);
   d->add_option("--layout", o->layout,
-                "With --substrate: the substrate file to decode onto, e.g. configs/substrate/hexapod.yaml "
+                "With --substrate: the substrate file to decode onto, e.g. configs/robots/hexapod/substrate.yaml "
                 "[default: the config dir's substrate/quadratot.yaml]")
       ->check(CLI::ExistingFile);
   d->callback([&status, o] { status = draw(*o); });

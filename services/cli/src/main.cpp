@@ -76,6 +76,9 @@ void die_with_parent() {
 int run(int argc, char** argv) {
   CLI::App app{"taugait: Quadratot gait learning with NEAT, HyperNEAT and tau-HyperNEAT over DDS"};
   app.require_subcommand(1);
+  // The common options (--robot, --domain, ...) may follow the command: `taugait evolve --robot hexapod`.
+  // Set before the commands are added, so every command and its own commands inherit it.
+  app.fallthrough();
   app.set_version_flag("--version", "taugait " + std::string(taugait::build_info::version()) + " (source commit " +
                                         std::string(taugait::build_info::commit()) + ")");
   taugait::cli::CommonOptions common;
@@ -85,7 +88,11 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "taugait: %s\n", e.what());
     return taugait::kExitBadInput;
   }
-  app.parse_complete_callback([&] { taugait::cli::setup_logging(common.log_level); });
+  app.parse_complete_callback([&] {
+    taugait::cli::setup_logging(common.log_level);
+    // Before any command runs (no thread reads the environment yet); the processes it starts inherit it.
+    if (!common.robot.empty()) setenv("TAUGAIT_ROBOT", common.robot.c_str(), 1);  // NOLINT(concurrency-mt-unsafe)
+  });
 
   int status = 0;
   taugait::cli::add_topic_command(app, common, status);

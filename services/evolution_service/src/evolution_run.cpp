@@ -76,6 +76,9 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     dir_ = o.resume;
     run_ = read_run_file(dir_);
     lock_ = std::make_unique<RunDirectoryLock>(dir_);  // before anything in it is read for writing or rewritten
+    if (const std::string robot = config::ConfigSet(run_.config_dir).robot(); robot != run_.robot)
+      throw BadInput(fmt::format("cannot resume '{}': the run evolves robot '{}', not '{}'; resume it with --robot {}",
+                                 dir_.string(), run_.robot, robot, run_.robot));
     // A run that moved, or whose configs changed, would go on with another problem than it began with.
     const std::string now = gait::setup_fingerprint(run_.config_dir);
     if (!run_.setup_fingerprint.empty()) {
@@ -125,6 +128,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     // Absolute, so that a resume from another working directory reads the same files.
     const config::ConfigSet configs(fs::absolute(config::ConfigSet(o.config_dir).root()).lexically_normal());
     run_.config_dir = configs.root().string();
+    run_.robot = configs.robot();
     run_.neat_config =
         o.neat_config.empty() ? configs.neat().string() : fs::absolute(o.neat_config).lexically_normal().string();
     ev::NeatConfig config = ev::load_neat_config(run_.neat_config);

@@ -16,6 +16,7 @@
 #include <random>
 #include <system_error>
 
+#include <taugait/config/config_set.hpp>
 #include <taugait/config/field_reader.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/errors/errors.hpp>
@@ -51,6 +52,7 @@ void write_run_file(const fs::path& dir, const RunFile& run) {
     << YAML::Key << "generations" << YAML::Value << r.generations << YAML::Key << "population" << YAML::Value
     << r.population << YAML::Key << "neat_config" << YAML::Value << r.neat_config << YAML::Key << "config_dir"
     << YAML::Value << r.config_dir << YAML::Key << "local" << YAML::Value << r.local;
+  if (r.robot != config::kDefaultRobot) e << YAML::Key << "robot" << YAML::Value << r.robot;
   if (!r.setup_fingerprint.empty()) e << YAML::Key << "setup_fingerprint" << YAML::Value << r.setup_fingerprint;
   if (!r.sessions.empty()) {
     e << YAML::Key << "sessions" << YAML::Value << YAML::BeginSeq;
@@ -137,6 +139,7 @@ RunFile read_run_file(const fs::path& dir) {
     r.neat_config = need("neat_config").as<std::string>();
     r.config_dir = need("config_dir").as<std::string>();
     r.local = need("local").as<bool>();
+    r.robot = f.text("robot", std::string(config::kDefaultRobot));
     r.setup_fingerprint = f.text("setup_fingerprint", "");
     if (const YAML::Node sessions = f.node("sessions")) {
       if (!sessions.IsSequence()) f.fail("sessions", "is not a list");

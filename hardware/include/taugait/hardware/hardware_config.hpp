@@ -26,6 +26,7 @@ struct HardwareConfig {
     int direction = 1;
     const robot::ServoModel* model = robot::kServoModels[0];  // AX-12A; every joint of a bus speaks one protocol
     std::string name;                                         // "" = joint_name's default
+    double limit = 0;  // rad, |angle| allowed; 0 = leg_limit (or midline_limit: limit())
     bool operator==(const Joint&) const = default;
   };
   // `n` joints, servo id = joint index.
@@ -57,8 +58,10 @@ struct HardwareConfig {
   double overload_alarm_window = 10;                                   // s
 
   std::size_t joint_count() const { return joints.size(); }
-  // midline_limit is the Quadratot's midline joint's (joint 8 of nine); every other joint has leg_limit.
+  // The joint's own `limit` when it has one; else midline_limit for the Quadratot's midline joint
+  // (joint 8 of nine) and leg_limit for every other joint.
   double limit(std::size_t joint) const {
+    if (joints[joint].limit > 0) return joints[joint].limit;
     return joints.size() == robot::kQuadratotJoints && joint == 8 ? midline_limit : leg_limit;
   }
   // The joint's name: its `name`, else the Quadratot's for a nine-joint bus, else "joint N".

@@ -172,5 +172,8 @@ PhysicsParams load_physics_params(const std::string& path);
 PhysicsParams at_substeps(const PhysicsParams& p, int substeps);
 TrialParams load_trial_params(const std::string& path);
 TrialParams parse_trial_params(const std::string& yaml, const std::string& origin);
+// A robot's legs file (robots/<name>/legs.yaml): `legs`, the joints of each leg for F_m, and
+// nothing else. BadInput naming the file when it is missing or empty.
+std::vector<std::vector<int>> load_legs(const std::string& path);
 
 }  // namespace taugait::sim

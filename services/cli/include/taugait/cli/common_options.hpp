@@ -11,9 +11,10 @@ namespace taugait::cli {
 struct CommonOptions {
   dds::DdsOptions dds;
   std::string log_level = "info";
+  std::string robot;  // --robot: exported as TAUGAIT_ROBOT once parsed (config::ConfigSet reads it)
 };
 
-// Adds --dds-profile, --dds-profiles, --domain and --log-level to `app`, with defaults from
+// Adds --dds-profile, --dds-profiles, --domain, --robot and --log-level to `app`, with defaults from
 // the environment (TAUGAIT_DDS_PROFILE, TAUGAIT_DDS_PROFILES_FILE, TAUGAIT_DOMAIN, TAUGAIT_LOG_LEVEL).
 void add_common_options(CLI::App& app, CommonOptions& options);
 

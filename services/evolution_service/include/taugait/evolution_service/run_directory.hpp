@@ -30,6 +30,8 @@ struct RunFile {
   std::uint64_t seed = 1;
   std::uint32_t generations = 0, population = 0;
   bool local = false;
+  // The robot it evolves (--robot; written only when not the Quadratot, as before robots/ existed).
+  std::string robot = "quadratot";
   // The set-up fingerprint of config_dir when the run started ("" in runs from before it was
   // recorded): a resume whose configs differ from it is refused, naming the files.
   std::string setup_fingerprint;
