@@ -17,6 +17,7 @@ target_link_libraries(bench_trial PRIVATE taugait_gait taugait_warnings)
 
 add_executable(bench_bus bench_bus.cpp)
 target_link_libraries(bench_bus PRIVATE taugait_hardware benchmark::benchmark taugait_warnings)
+target_compile_definitions(bench_bus PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The physics convergence suite: candidate settings against a fine reference (not a timing).
 add_executable(bench_convergence bench_convergence.cpp)

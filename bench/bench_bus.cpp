@@ -16,7 +16,10 @@
 //    every XL430-W250.
 //  - XPlannedCycle/<baud>/<latency>: one cycle of the bridge's own loop (ServoRobot and
 //    BusSupervisor) on nine XL430-W250: a Sync Write of the goals and one Sync Read.
+//  - HexapodPlannedCycle/<latency>: the bridge's own cycle on the hexapod's eighteen AX-12A.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
 
 #include <taugait/hardware/bus_supervisor.hpp>
 #include <taugait/hardware/bus_tools.hpp>
@@ -214,6 +217,53 @@ static void XPlannedCycle(benchmark::State& state) {
 BENCHMARK(XPlannedCycle)
     ->ArgsProduct({{1000000, 4000000}, {1, 16}})
     ->ArgNames({"baud", "latency_ms"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0)
+    ->UseRealTime();
+
+// HexapodPlannedCycle/<latency>: one 40 Hz cycle of the bridge's own loop (ServoRobot and
+// BusSupervisor) on the hexapod's servo table (configs/robots/hexapod/hardware.yaml: eighteen
+// AX-12A, ids 1..18) over an emulated 1 Mbps line. Counters: reads_per_cycle (as many READs as
+// fit in 80 % of 25 ms), refresh_cycles (cycles until every servo has been read once) and
+// missing_reads.
+static void HexapodPlannedCycle(benchmark::State& state) {
+  hardware::HardwareConfig c =
+      hardware::load_hardware_config(std::string(TAUGAIT_SOURCE_DIR) + "/configs/robots/hexapod/hardware.yaml");
+  std::vector<std::uint8_t> ids;
+  for (const auto& j : c.joints) ids.push_back(j.id);
+  hardware::Emulator emulator(on_a_line("AX-12A", ids, state.range(0)));
+  emulator.with_bus([&](hardware::VirtualBus& b) {
+    const std::uint8_t no_delay[] = {0};
+    for (auto id : ids) b.servo(id)->write(hardware::ax12_address::return_delay, no_delay);
+    return 0;
+  });
+  hardware::SerialPort port(emulator.port(), c.baud);
+  hardware::Ax12Bus bus(port, timing_at(static_cast<double>(state.range(0))));
+  hardware::ServoRobot robot(bus, c);
+  if (!robot.start().missing.empty()) {
+    state.SkipWithError("a servo was missing");
+    return;
+  }
+  hardware::BusSupervisor supervisor(robot, std::chrono::steady_clock::now());
+  robot::JointTargets target = robot::zero_targets(c.joint_count());
+  std::size_t silent = 0;
+  for (auto _ : state) {
+    target.position[1] = target.position[1] > 0 ? -0.2 : 0.2;
+    const auto now = std::chrono::steady_clock::now();
+    const auto s = supervisor.cycle(now, target, now);
+    for (auto f : s.error_flags)
+      if (f & robot::flags::no_response) ++silent;
+  }
+  const auto reads = static_cast<double>(robot.reads_per_cycle());
+  state.counters["reads_per_cycle"] = reads;
+  state.counters["refresh_cycles"] = reads > 0 ? std::ceil(static_cast<double>(c.joint_count()) / reads) : 0;
+  state.counters["missing_reads"] = static_cast<double>(silent);
+}
+BENCHMARK(HexapodPlannedCycle)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(16)
+    ->ArgName("latency_ms")
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0)
     ->UseRealTime();

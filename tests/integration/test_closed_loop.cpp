@@ -163,3 +163,34 @@ TEST(ClosedLoop, AnExistingRunIsNotOverwritten) {
   EXPECT_EQ(finish(again), 2) << "bad input";
   EXPECT_NE(again.err().find("already holds a run; resume it with --resume"), std::string::npos) << again.err();
 }
+
+// A second robot by name: `evolve --robot hexapod` runs its service and workers on the hexapod's
+// set-up (configs/robots/hexapod/: 18 joints, six legs), its champion file carries six legs and
+// run.yaml the robot, a resume must name it, and `run --robot hexapod` replays the champion in
+// the simulator over DDS to exactly its stored fitness.
+TEST(ClosedLoop, EvolveTheHexapodByNameAndRunReplaysItsChampion) {
+  const fs::path dir = fresh_dir("hexapod");
+  Process evolve({bin(), "evolve", "--robot", "hexapod", "--generations", "1", "--population", "4", "--workers", "2",
+                  "--out", dir.string()});
+  ASSERT_EQ(finish(evolve), 0) << evolve.err();
+  const YAML::Node info = YAML::Load(read_text(dir / "champion.genome.yaml"))["info"];
+  ASSERT_TRUE(info["phi_5"]) << "six legs";
+  EXPECT_FALSE(info["phi_6"]);
+  EXPECT_NE(read_text(dir / "run.yaml").find("robot: hexapod"), std::string::npos);
+  EXPECT_NE(read_text(dir / "run.yaml").find("robots/hexapod/legs.yaml="), std::string::npos) << "the fingerprint";
+
+  Process resume({bin(), "evolve", "--resume", dir.string(), "--generations", "2"});
+  EXPECT_EQ(finish(resume), 2) << resume.err();
+  EXPECT_NE(resume.err().find("the run evolves robot 'hexapod', not 'quadratot'; resume it with --robot hexapod"),
+            std::string::npos)
+      << resume.err();
+
+  const fs::path result = dir / "replay.json";
+  Process run({bin(), "run", (dir / "champion.genome.yaml").string(), "--robot", "hexapod", "--lockstep", "--result",
+               result.string()});
+  ASSERT_EQ(finish(run), 0) << run.err();
+  const YAML::Node replay = YAML::Load(read_text(result));
+  EXPECT_EQ(replay["fitness"].as<double>(), info["fitness"].as<double>());
+  EXPECT_EQ(replay["distance"].as<double>(), info["distance"].as<double>());
+  EXPECT_EQ(replay["leg_frequency"].size(), 6u);
+}

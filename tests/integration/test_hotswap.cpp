@@ -4,6 +4,8 @@
 // and without shared memory.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <csignal>
 #include <cstdlib>
 #include <string>
@@ -28,6 +30,7 @@ struct Watcher {
   tdds::Participant participant{tdds::options_from_environment()};
   tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic};
   std::string owner;
+  std::map<std::string, std::size_t> joints;  // each source's joint count, from its last state
   Clock::time_point last_sample;
   // Polls until a sample from `who` arrives (true) or `timeout`; `gap` gets the time since the
   // previous owner's last sample.
@@ -37,6 +40,7 @@ struct Watcher {
     while (Clock::now() < end) {
       while (states.take(s)) {
         const auto now = Clock::now();
+        joints[s.source().to_string()] = s.position().size();
         if (s.source().to_string() == who && owner != who) {
           if (gap_ms) *gap_ms = std::chrono::duration<double, std::milli>(now - last_sample).count();
           owner = who;
@@ -67,7 +71,7 @@ namespace {
 // joint_state, the bridge is killed and the simulator takes it back. `emulator_args` and
 // `bridge_args` choose the bus (AX-12A by default).
 void hot_swap(bool shared_memory, const std::vector<std::string>& emulator_args,
-              const std::vector<std::string>& bridge_args) {
+              const std::vector<std::string>& bridge_args, std::size_t joints = 9) {
   Process sim({taugait::test::taugait_bin(), "sim"});
   // A controller drives the robot throughout (no genome: it holds the zero pose at 160 Hz).
   Process controller({taugait::test::taugait_bin(), "controller", "--hold-zero"});
@@ -100,6 +104,8 @@ void hot_swap(bool shared_memory, const std::vector<std::string>& emulator_args,
     ASSERT_TRUE(w.wait_for_owner("bridge", 2s, nullptr)) << bridge.err();
   }
   ASSERT_EQ(w.owner, "bridge");
+  EXPECT_EQ(w.joints["bridge"], joints);
+  EXPECT_EQ(w.joints["sim"], joints);
   bridge.signal(SIGKILL);
   const auto killed = Clock::now();
   ASSERT_TRUE(w.wait_for_owner("sim", 5s, &hand_back));
@@ -142,6 +148,19 @@ TEST_P(HotSwap, AnXSeriesBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   hot_swap(std::string(GetParam()) == "loopback",
            {"--model", "xl430", "--ids", "1", "2", "3", "4", "5", "6", "7", "8", "9", "--baud", "1000000"},
            {"--config", std::string(TAUGAIT_SOURCE_DIR) + "/configs/hardware/quadratot-xl430.yaml"});
+}
+
+// The same with the hexapod: every process of the swap runs with TAUGAIT_ROBOT=hexapod (what
+// --robot hexapod exports), so the simulator, the controller and the bridge (configs/robots/
+// hexapod/hardware.yaml) all drive 18 joints; the emulator holds eighteen AX-12A, ids 1..18.
+TEST_P(HotSwap, TheHexapodsBridgeTakesJointStateAndTheSimulatorTakesItBack) {
+  struct RobotEnv {
+    RobotEnv() { setenv("TAUGAIT_ROBOT", "hexapod", 1); }
+    ~RobotEnv() { unsetenv("TAUGAIT_ROBOT"); }
+  } robot;
+  std::vector<std::string> ids{"--ids"};
+  for (int id = 1; id <= 18; ++id) ids.push_back(std::to_string(id));
+  hot_swap(std::string(GetParam()) == "loopback", ids, {}, 18);
 }
 
 INSTANTIATE_TEST_SUITE_P(Profiles, HotSwap, ::testing::Values("loopback", "loopback-udp"), [](const auto& profile) {

@@ -66,11 +66,11 @@ void add_genome_commands(CLI::App& app, int& status) {
   d->add_option("-o,--out", o->out, "Output: .svg, .png, .pdf (Graphviz) or .dot (the text only)")->required();
   d->add_flag("--substrate", o->substrate,
               "Draw the decoded substrate at its grid coordinates: expressed links, weights, delays");
-  d->add_option("--config-dir", o->config_dir, "Where substrate/quadratot.yaml is [default: the built-in configs/]")
+  d->add_option("--config-dir", o->config_dir, "Where the robot's substrate is [default: the built-in configs/]")
       ->check(CLI::ExistingDirectory);
   d->add_option("--layout", o->layout,
                 "With --substrate: the substrate file to decode onto, e.g. configs/robots/hexapod/substrate.yaml "
-                "[default: the config dir's substrate/quadratot.yaml]")
+                "[default: the config dir's, of the robot --robot names]")
       ->check(CLI::ExistingFile);
   d->callback([&status, o] { status = draw(*o); });
 }
