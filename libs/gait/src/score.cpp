@@ -84,7 +84,8 @@ Score score_of(const ev::Outcome& o) {
   s.fitness = o.fitness;
   const std::size_t legs = o.metrics.size() - kParts.size();
   for (std::size_t i = 0; i < kFirstAfterLegs; ++i) kParts[i].set(s, o.metrics[i]);
-  s.leg_frequency.assign(o.metrics.begin() + kFirstAfterLegs, o.metrics.begin() + kFirstAfterLegs + legs);
+  s.leg_frequency.reserve(legs);
+  for (std::size_t k = 0; k < legs; ++k) s.leg_frequency.push_back(o.metrics[kFirstAfterLegs + k]);
   for (std::size_t i = kFirstAfterLegs; i < kParts.size(); ++i) kParts[i].set(s, o.metrics[i + legs]);
   return s;
 }
