@@ -111,6 +111,22 @@ hardware::EmulatorOptions on_a_line(const char* model, std::vector<std::uint8_t>
   o.wire_time = true;
   return o;
 }
+
+// The benchmark's loop over the bridge's cycles (BusSupervisor), each moving joint `moving` by
+// 0.4 rad; the servo readings that got no answer.
+std::size_t planned_cycles(benchmark::State& state, hardware::ServoRobot& robot, std::size_t moving) {
+  hardware::BusSupervisor supervisor(robot, std::chrono::steady_clock::now());
+  robot::JointTargets target = robot::zero_targets(robot.config().joint_count());
+  std::size_t silent = 0;
+  for (auto _ : state) {
+    target.position[moving] = target.position[moving] > 0 ? -0.2 : 0.2;
+    const auto now = std::chrono::steady_clock::now();
+    const auto s = supervisor.cycle(now, target, now);
+    for (auto f : s.error_flags)
+      if (f & robot::flags::no_response) ++silent;
+  }
+  return silent;
+}
 }  // namespace
 
 static void AxRawCycle(benchmark::State& state) {
@@ -202,17 +218,7 @@ static void XPlannedCycle(benchmark::State& state) {
     state.SkipWithError("a servo was missing");
     return;
   }
-  hardware::BusSupervisor supervisor(robot, std::chrono::steady_clock::now());
-  robot::JointTargets target = robot::zero_targets(robot::kQuadratotJoints);
-  std::size_t silent = 0;
-  for (auto _ : state) {
-    target.position[0] = target.position[0] > 0 ? -0.2 : 0.2;
-    const auto now = std::chrono::steady_clock::now();
-    const auto s = supervisor.cycle(now, target, now);
-    for (auto f : s.error_flags)
-      if (f & robot::flags::no_response) ++silent;
-  }
-  state.counters["missing_reads"] = static_cast<double>(silent);
+  state.counters["missing_reads"] = static_cast<double>(planned_cycles(state, robot, 0));
 }
 BENCHMARK(XPlannedCycle)
     ->ArgsProduct({{1000000, 4000000}, {1, 16}})
@@ -244,16 +250,7 @@ static void HexapodPlannedCycle(benchmark::State& state) {
     state.SkipWithError("a servo was missing");
     return;
   }
-  hardware::BusSupervisor supervisor(robot, std::chrono::steady_clock::now());
-  robot::JointTargets target = robot::zero_targets(c.joint_count());
-  std::size_t silent = 0;
-  for (auto _ : state) {
-    target.position[1] = target.position[1] > 0 ? -0.2 : 0.2;
-    const auto now = std::chrono::steady_clock::now();
-    const auto s = supervisor.cycle(now, target, now);
-    for (auto f : s.error_flags)
-      if (f & robot::flags::no_response) ++silent;
-  }
+  const std::size_t silent = planned_cycles(state, robot, 1);
   const auto reads = static_cast<double>(robot.reads_per_cycle());
   state.counters["reads_per_cycle"] = reads;
   state.counters["refresh_cycles"] = reads > 0 ? std::ceil(static_cast<double>(c.joint_count()) / reads) : 0;
