@@ -1,10 +1,12 @@
 // Every committed champion, replayed in its run's own configs by this binary, scores the F and
 // distance its file stores, bit for bit: the simulator, the trial and the decoder have not moved
 // under the committed results. A run whose configs are the repository's own (not a copy kept
-// with its study) cannot be replayed this way and is counted apart.
+// with its study) replays while they are unchanged (its fingerprint, e.g. the hexapod's run);
+// once they have changed it is counted apart.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -14,6 +16,7 @@
 #include <taugait/evolution_service/run_directory.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/score.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
 
 using namespace taugait;
 namespace fs = std::filesystem;
@@ -22,14 +25,28 @@ namespace {
 
 const fs::path kSource(TAUGAIT_SOURCE_DIR);
 
-// The run's config directory as its run.yaml names it, or empty when it lies outside the study
-// (the repository's configs, which have changed since).
+// The run's config directory as its run.yaml names it when it lies inside the study, or when it
+// is the repository's and still holds what the run started with (its set-up fingerprint, with
+// the run's robot); else empty (the repository's configs, changed since).
 fs::path own_configs(const fs::path& run_dir) {
-  const fs::path configs = fs::weakly_canonical(evolution_service::read_run_file(run_dir).config_dir);
+  const evolution_service::RunFile run = evolution_service::read_run_file(run_dir);
+  const fs::path configs = fs::weakly_canonical(run.config_dir);
   const fs::path study = fs::weakly_canonical(run_dir.parent_path());
   const auto [end, _] = std::mismatch(study.begin(), study.end(), configs.begin(), configs.end());
-  return end == study.end() ? configs : fs::path();
+  if (end == study.end()) return configs;
+  if (!run.setup_fingerprint.empty() &&
+      gait::setup_fingerprint(configs.string(), run.setup_fingerprint) == run.setup_fingerprint)
+    return configs;
+  return {};
 }
+
+// TAUGAIT_ROBOT for one replay: the run's robot, as `--robot` would set it.
+struct RobotEnv {
+  explicit RobotEnv(const std::string& robot) { setenv("TAUGAIT_ROBOT", robot.c_str(), 1); }
+  ~RobotEnv() { unsetenv("TAUGAIT_ROBOT"); }
+  RobotEnv(const RobotEnv&) = delete;
+  RobotEnv& operator=(const RobotEnv&) = delete;
+};
 
 }  // namespace
 
@@ -39,6 +56,7 @@ TEST(CommittedChampions, ReplayToTheirStoredFitnessAndDistance) {
     if (entry.path().filename() != "champion.genome.yaml") continue;
     const fs::path run_dir = entry.path().parent_path();
     if (!fs::exists(run_dir / "run.yaml")) continue;  // a copy kept beside an analysis
+    const RobotEnv robot(evolution_service::read_run_file(run_dir).robot);
     const fs::path configs = own_configs(run_dir);
     if (configs.empty()) {
       ++not_own;
