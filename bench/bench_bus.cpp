@@ -127,16 +127,20 @@ std::size_t planned_cycles(benchmark::State& state, hardware::ServoRobot& robot,
   }
   return silent;
 }
-}  // namespace
-
-static void AxRawCycle(benchmark::State& state) {
-  const auto ids = ids_from_1(state.range(0));
-  hardware::Emulator emulator(on_a_line("AX-12A", ids, state.range(1)));
+// AX-12A with these ids on an emulated line, each answering without a return delay.
+void ax_servos_answering_at_once(hardware::Emulator& emulator, const std::vector<std::uint8_t>& ids) {
   emulator.with_bus([&](hardware::VirtualBus& b) {
     const std::uint8_t no_delay[] = {0};
     for (auto id : ids) b.servo(id)->write(hardware::ax12_address::return_delay, no_delay);
     return 0;
   });
+}
+}  // namespace
+
+static void AxRawCycle(benchmark::State& state) {
+  const auto ids = ids_from_1(state.range(0));
+  hardware::Emulator emulator(on_a_line("AX-12A", ids, state.range(1)));
+  ax_servos_answering_at_once(emulator, ids);
   hardware::SerialPort port(emulator.port(), 1000000);
   hardware::BusTiming t = timing_at(static_cast<double>(state.range(1)));
   hardware::Ax12Bus bus(port, t);
@@ -238,11 +242,7 @@ static void HexapodPlannedCycle(benchmark::State& state) {
   std::vector<std::uint8_t> ids;
   for (const auto& j : c.joints) ids.push_back(j.id);
   hardware::Emulator emulator(on_a_line("AX-12A", ids, state.range(0)));
-  emulator.with_bus([&](hardware::VirtualBus& b) {
-    const std::uint8_t no_delay[] = {0};
-    for (auto id : ids) b.servo(id)->write(hardware::ax12_address::return_delay, no_delay);
-    return 0;
-  });
+  ax_servos_answering_at_once(emulator, ids);
   hardware::SerialPort port(emulator.port(), c.baud);
   hardware::Ax12Bus bus(port, timing_at(static_cast<double>(state.range(0))));
   hardware::ServoRobot robot(bus, c);

@@ -24,8 +24,9 @@ SimSetup load_sim_setup(const std::string& dir_in) {
   s.physics = load_physics_params(configs.physics().string());
   s.trial = load_trial_params(configs.trial().string());
   // A robot with its own legs file brings its legs; trial.yaml's are the Quadratot's.
-  const std::filesystem::path legs_file = configs.legs().empty() ? configs.trial() : configs.legs();
-  if (!configs.legs().empty()) s.trial.legs = load_legs(legs_file.string());
+  const std::filesystem::path robot_legs = configs.legs();
+  if (!robot_legs.empty()) s.trial.legs = load_legs(robot_legs.string());
+  const std::filesystem::path legs_file = robot_legs.empty() ? configs.trial() : robot_legs;
   for (const auto& leg : s.trial.legs)
     for (int j : leg)
       if (static_cast<std::size_t>(j) >= s.model.joint_count())

@@ -16,6 +16,7 @@
 #include <taugait/dds/participant.hpp>
 
 #include "process.hpp"
+#include "scoped_env.hpp"
 
 namespace msg = taugait::msg;
 namespace tdds = taugait::dds;
@@ -154,10 +155,7 @@ TEST_P(HotSwap, AnXSeriesBridgeTakesJointStateAndTheSimulatorTakesItBack) {
 // --robot hexapod exports), so the simulator, the controller and the bridge (configs/robots/
 // hexapod/hardware.yaml) all drive 18 joints; the emulator holds eighteen AX-12A, ids 1..18.
 TEST_P(HotSwap, TheHexapodsBridgeTakesJointStateAndTheSimulatorTakesItBack) {
-  struct RobotEnv {
-    RobotEnv() { setenv("TAUGAIT_ROBOT", "hexapod", 1); }
-    ~RobotEnv() { unsetenv("TAUGAIT_ROBOT"); }
-  } robot;
+  const taugait::test::ScopedEnv robot("TAUGAIT_ROBOT", "hexapod");
   std::vector<std::string> ids{"--ids"};
   for (int id = 1; id <= 18; ++id) ids.push_back(std::to_string(id));
   hot_swap(std::string(GetParam()) == "loopback", ids, {}, 18);

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -17,6 +16,8 @@
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/score.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
+
+#include "scoped_env.hpp"
 
 using namespace taugait;
 namespace fs = std::filesystem;
@@ -40,14 +41,6 @@ fs::path own_configs(const fs::path& run_dir) {
   return {};
 }
 
-// TAUGAIT_ROBOT for one replay: the run's robot, as `--robot` would set it.
-struct RobotEnv {
-  explicit RobotEnv(const std::string& robot) { setenv("TAUGAIT_ROBOT", robot.c_str(), 1); }
-  ~RobotEnv() { unsetenv("TAUGAIT_ROBOT"); }
-  RobotEnv(const RobotEnv&) = delete;
-  RobotEnv& operator=(const RobotEnv&) = delete;
-};
-
 }  // namespace
 
 TEST(CommittedChampions, ReplayToTheirStoredFitnessAndDistance) {
@@ -56,7 +49,8 @@ TEST(CommittedChampions, ReplayToTheirStoredFitnessAndDistance) {
     if (entry.path().filename() != "champion.genome.yaml") continue;
     const fs::path run_dir = entry.path().parent_path();
     if (!fs::exists(run_dir / "run.yaml")) continue;  // a copy kept beside an analysis
-    const RobotEnv robot(evolution_service::read_run_file(run_dir).robot);
+    // The run's robot, as `--robot` would set it.
+    const test::ScopedEnv robot("TAUGAIT_ROBOT", evolution_service::read_run_file(run_dir).robot.c_str());
     const fs::path configs = own_configs(run_dir);
     if (configs.empty()) {
       ++not_own;

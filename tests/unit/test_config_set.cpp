@@ -14,27 +14,13 @@
 #include <taugait/config/config_set.hpp>
 #include <taugait/config/data_dir.hpp>
 
+#include "scoped_env.hpp"
+
 namespace fs = std::filesystem;
 using taugait::config::ConfigSet;
+using taugait::test::ScopedEnv;
 
 namespace {
-
-// Sets or clears an environment variable for one test, and puts back what was there.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* v = std::getenv(name)) saved_ = v, had_ = true;
-    value ? setenv(name, value, 1) : unsetenv(name);
-  }
-  ~ScopedEnv() { had_ ? setenv(name_, saved_.c_str(), 1) : unsetenv(name_); }
-  ScopedEnv(const ScopedEnv&) = delete;
-  ScopedEnv& operator=(const ScopedEnv&) = delete;
-
- private:
-  const char* name_;
-  std::string saved_;
-  bool had_ = false;
-};
 
 struct ConfigDirEnv : ScopedEnv {
   explicit ConfigDirEnv(const char* value) : ScopedEnv("TAUGAIT_CONFIG_DIR", value) {}

@@ -28,6 +28,7 @@
 #include <taugait/sim/trial.hpp>
 
 #include "process.hpp"
+#include "scoped_env.hpp"
 
 namespace {
 
@@ -46,12 +47,8 @@ std::string read_text(const fs::path& p) {
 }
 
 // TAUGAIT_ROBOT for one test (what --robot sets for a command and the processes it starts).
-class RobotEnv {
- public:
-  explicit RobotEnv(const char* name) { setenv("TAUGAIT_ROBOT", name, 1); }
-  ~RobotEnv() { unsetenv("TAUGAIT_ROBOT"); }
-  RobotEnv(const RobotEnv&) = delete;
-  RobotEnv& operator=(const RobotEnv&) = delete;
+struct RobotEnv : taugait::test::ScopedEnv {
+  explicit RobotEnv(const char* name) : ScopedEnv("TAUGAIT_ROBOT", name) {}
 };
 
 std::vector<std::string> servo_order() {

@@ -134,7 +134,7 @@ fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file
   // A study's copy keeps the layout before robots/, which holds the Quadratot's files only.
   if (const config::ConfigSet set(base_config_dir); set.robot() != config::kDefaultRobot)
     throw BadInput(where + ": studies run on the Quadratot; robot '" + set.robot() +
-                   "' (--robot) is not supported by " + "`experiment` yet (use `evolve --robot " + set.robot() + "`)");
+                   "' (--robot) is not supported by `experiment` yet (use `evolve --robot " + set.robot() + "`)");
   auto write = [&](const std::string& key, const std::string& relative, const fs::path& from = {}) {
     const std::string text = read_all(from.empty() ? base / relative : from);
     fs::create_directories((out / relative).parent_path());
